@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(seahold VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SEAHOLD_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SEAHOLD_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video calib3d features2d)
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-deprecated-enum-enum-conversion)
+# Eigen's fixed-size types are aligned; keep the same ABI in every target.
+add_compile_definitions(SEAHOLD_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+
+include(cmake/seahold_module.cmake)
+
+# Modules in data-flow order; each folder defines seahold_<module> and seahold::<module>.
+foreach(module core vehicle rig camera geometry scene tracking servo io sim experiments)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/src/seahold/${module}/CMakeLists.txt)
+    add_subdirectory(src/seahold/${module})
+  endif()
+endforeach()
+
+if(EXISTS ${CMAKE_SOURCE_DIR}/apps/seahold/CMakeLists.txt)
+  add_subdirectory(apps/seahold)
+endif()
+
+if(SEAHOLD_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(SEAHOLD_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

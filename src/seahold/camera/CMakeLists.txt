@@ -1,0 +1,3 @@
+seahold_module(camera
+  SOURCES pinhole.cpp
+  DEPS seahold::core)

@@ -1,0 +1,3 @@
+seahold_module(core
+  SOURCES rotation.cpp pose.cpp error.cpp random.cpp
+  DEPS Eigen3::Eigen)
