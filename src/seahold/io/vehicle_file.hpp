@@ -1,0 +1,32 @@
+#pragma once
+// Vehicle files: a vehicle's dynamic model as YAML data (SPEC R1.5), so that another vehicle
+// can be simulated without recompiling. data/vehicles/angus003.yaml (six-d.o.f., thesis
+// appendix A) and data/vehicles/angus003-reduced.yaml (surge/sway, table 7.1) ship with seahold.
+//
+// Schema (top level is a map; every key below is checked, unknown keys are refused):
+//   model: six_dof | surge_sway     required
+//   name: <text>                    required
+//   description: <text>             optional
+//   model: six_dof  -> M, B0 (6x6), D (6 numbers), E0, F0 (6x4), W, B, H (numbers) required;
+//                      B_sign_u (6x6), E_u, E_v, E_r, F_u, F_v, F_r (6x4) optional, zero if absent.
+//                      Matrices are lists of rows. See SixDofParams (six_dof_model.hpp).
+//   model: surge_sway -> M11, M22, B11, B22, D_u, D_v, a1, a2, a3 (numbers), all required.
+//                      See SurgeSwayParams (surge_sway_model.hpp).
+// Numbers must be finite; the parameter checks of SixDofParams::validate() and
+// SurgeSwayParams::validate() apply (positive masses, W, B; non-negative H, D; drag signs).
+#include <filesystem>
+#include <memory>
+
+#include "seahold/vehicle/vehicle_description.hpp"
+
+namespace seahold::io {
+
+/// Parses and validates a vehicle file. Throws seahold::InputError(file, key, value, expected)
+/// for a missing or unreadable file, invalid YAML, a missing, unknown or mistyped key, a
+/// matrix of the wrong size, a non-finite number or a parameter that fails validation.
+vehicle::VehicleDescription readVehicleFile(const std::filesystem::path& path);
+
+/// readVehicleFile, then the model it describes.
+std::unique_ptr<vehicle::VehicleModel> loadVehicleFile(const std::filesystem::path& path);
+
+}  // namespace seahold::io

@@ -1,0 +1,46 @@
+#pragma once
+// Time integration of a vehicle model: the 12-dimensional state x = [eta, nu] obeys
+//   eta_dot = J(eta) nu (2.1),   nu_dot = model.nuDot(eta, nu, Vc_W, U),
+// integrated with Boost.Odeint's classical fixed-step runge_kutta4, the current and the
+// thruster inputs held constant over the interval (zero-order hold, SPEC A13). A duration that
+// is not a multiple of h ends with one shorter step.
+//
+// Default step h = 10 ms. The fastest modes of the ANGUS 003 model (appendix A) are the
+// hydrostatic roll and pitch oscillations, omega = sqrt(H B / M44) = sqrt(995 / 600) = 1.29 rad/s
+// and sqrt(995 / 850) = 1.08 rad/s; the linearised drag rates M^-1 B diag(2|nu| + D) stay below
+// about 3 1/s for any speed the thrusters can reach (e.g. roll at rest 300 x 1.2 / 600 = 0.6,
+// surge at full thrust 350 x (2 x 1.15 + 0.6) / 1800 = 0.56). So |lambda h| <= 0.03, far inside
+// the RK4 stability region (|lambda h| < 2.78), with a local error of order (lambda h)^5 / 120
+// ~ 2e-10; 10 ms also divides the 200 ms control period and is close to the rig's 6.5 ms step.
+// A 200 ms period costs 20 steps (80 model evaluations).
+#include "seahold/vehicle/vehicle_model.hpp"
+
+namespace seahold::vehicle {
+
+inline constexpr double kDefaultStepS = 0.01;
+
+enum class PropagateStatus {
+  ok,
+  non_finite_input,   ///< the state, Vc_W or U was not finite on entry; nothing was integrated
+  non_finite_state,   ///< a step produced a NaN or infinite state
+  euler_singularity,  ///< the pitch reached |theta| = pi/2 within 1e-6 rad, where J2 is singular
+};
+
+struct PropagateResult {
+  PropagateStatus status = PropagateStatus::ok;
+  double time_s = 0.0;  ///< time integrated; the state holds the value at that time
+  int steps = 0;
+  bool ok() const { return status == PropagateStatus::ok; }
+};
+
+/// Advances state by duration (s) under the constant current Vc_W (W frame, m/s) and inputs U.
+/// On failure the state is left at the last finite, regular value and the result says why.
+/// Preconditions (checked): duration >= 0, h > 0, both finite.
+PropagateResult propagate(const VehicleModel& model, VehicleState& state, const Vec3& Vc_W,
+                          const Vec4& U, double duration, double h = kDefaultStepS);
+
+/// eta_dot and nu_dot stacked: the right-hand side that propagate integrates.
+Eigen::Matrix<double, 12, 1> stateDerivative(const VehicleModel& model, const VehicleState& state,
+                                             const Vec3& Vc_W, const Vec4& U);
+
+}  // namespace seahold::vehicle

@@ -1,0 +1,110 @@
+#include "seahold/vehicle/six_dof_model.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "seahold/core/error.hpp"
+#include "seahold/vehicle/kinematics.hpp"
+
+namespace seahold::vehicle {
+
+namespace {
+
+std::string str(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+template <typename Derived>
+std::optional<ParameterProblem> nonFinite(const std::string& key, const Eigen::MatrixBase<Derived>& A) {
+  for (Eigen::Index i = 0; i < A.rows(); ++i)
+    for (Eigen::Index j = 0; j < A.cols(); ++j)
+      if (!std::isfinite(A(i, j)))
+        return ParameterProblem{key + "[" + std::to_string(i) + "][" + std::to_string(j) + "]",
+                                str(A(i, j)), "a finite number"};
+  return std::nullopt;
+}
+
+// sgn(u) with sgn(0) = 0: the printed B(3,1) = 30 u/|u| is undefined at u = 0 (SPEC R1.3).
+double sgn(double u) { return u > 0.0 ? 1.0 : (u < 0.0 ? -1.0 : 0.0); }
+
+}  // namespace
+
+std::optional<ParameterProblem> SixDofParams::validate() const {
+  const std::pair<const char*, const Mat6*> mats6[] = {{"M", &M}, {"B0", &B0}, {"B_sign_u", &B_sign_u}};
+  for (const auto& [key, A] : mats6)
+    if (auto p = nonFinite(key, *A)) return p;
+  const std::pair<const char*, const Mat64*> mats64[] = {{"E0", &E0}, {"E_u", &E_u}, {"E_v", &E_v},
+                                                         {"E_r", &E_r}, {"F0", &F0}, {"F_u", &F_u},
+                                                         {"F_v", &F_v}, {"F_r", &F_r}};
+  for (const auto& [key, A] : mats64)
+    if (auto p = nonFinite(key, *A)) return p;
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(D[i])) return ParameterProblem{"D[" + std::to_string(i) + "]", str(D[i]), "a finite number"};
+  for (int i = 0; i < 6; ++i) {
+    if (!(M(i, i) > 0.0))
+      return ParameterProblem{"M[" + std::to_string(i) + "][" + std::to_string(i) + "]", str(M(i, i)),
+                              "a positive mass or inertia"};
+    if (B0(i, i) > 0.0)
+      return ParameterProblem{"B0[" + std::to_string(i) + "][" + std::to_string(i) + "]", str(B0(i, i)),
+                              "a non-positive drag coefficient (drag opposes motion)"};
+    if (D[i] < 0.0)
+      return ParameterProblem{"D[" + std::to_string(i) + "]", str(D[i]), "a non-negative laminar drag term"};
+  }
+  const double rcond = Eigen::PartialPivLU<Mat6>(M).rcond();
+  if (!(rcond > 1e-12)) return ParameterProblem{"M", "rcond " + str(rcond), "an invertible mass matrix"};
+  if (!std::isfinite(W) || !(W > 0.0)) return ParameterProblem{"W", str(W), "a positive weight in N"};
+  if (!std::isfinite(B) || !(B > 0.0)) return ParameterProblem{"B", str(B), "a positive buoyancy in N"};
+  if (!std::isfinite(H) || !(H >= 0.0))
+    return ParameterProblem{"H", str(H), "a non-negative metacentric height in m"};
+  return std::nullopt;
+}
+
+SixDofModel::SixDofModel(SixDofParams params, std::string name)
+    : params_(std::move(params)), name_(std::move(name)) {
+  const auto problem = params_.validate();
+  SEAHOLD_CHECK(!problem, problem ? problem->message() : std::string());
+  lu_M_.compute(params_.M);
+}
+
+Vec6 coriolisVector(const Mat6& M, const Vec6& nu) {
+  const double u = nu[0], v = nu[1], w = nu[2], p = nu[3], q = nu[4], r = nu[5];
+  Vec6 C;  // (2.34), row 2 as (w p - u r) (A14)
+  C << M(0, 0) * (v * r - w * q),
+      M(1, 1) * (w * p - u * r),
+      M(2, 2) * (u * q - v * p),
+      (M(4, 4) - M(5, 5)) * q * r - M(3, 5) * p * q,
+      (M(5, 5) - M(3, 3)) * p * r + M(3, 5) * (p * p - r * r),
+      (M(3, 3) - M(4, 4)) * p * q + M(5, 3) * q * r;
+  return C;
+}
+
+Vec6 restoringVector(const Vec6& eta, double W, double B, double H) {
+  const double cphi = std::cos(eta[3]), sphi = std::sin(eta[3]);
+  const double cth = std::cos(eta[4]), sth = std::sin(eta[4]);
+  Vec6 g;  // (2.32)
+  g << (B - W) * sth, (W - B) * cth * sphi, (W - B) * cth * cphi, -H * B * cth * sphi, -H * B * sth, 0.0;
+  return g;
+}
+
+SixDofForces SixDofModel::forces(const Vec6& eta, const Vec6& nu, const Vec3& Vc_W, const Vec4& U) const {
+  const SixDofParams& P = params_;
+  const Vec6 nu_tilde = relativeVelocity(eta, nu, Vc_W);
+  const Vec6 f = nu_tilde.cwiseProduct(nu_tilde.cwiseAbs() + P.D);
+  const double u = nu[0], v = nu[1], r = nu[5];
+  const Vec4 absU = U.cwiseAbs();
+  SixDofForces out;
+  out.drag = P.B0 * f + sgn(u) * (P.B_sign_u * f);
+  out.coriolis = coriolisVector(P.M, nu);
+  out.restoring = restoringVector(eta, P.W, P.B, P.H);
+  out.thrust = (P.E0 + u * P.E_u + v * P.E_v + r * P.E_r) * U +
+               (P.F0 + u * P.F_u + v * P.F_v + r * P.F_r) * absU;  // (2.33)
+  return out;
+}
+
+Vec6 SixDofModel::nuDot(const Vec6& eta, const Vec6& nu, const Vec3& Vc_W, const Vec4& U) const {
+  return lu_M_.solve(forces(eta, nu, Vc_W, U).total());  // (2.31)
+}
+
+}  // namespace seahold::vehicle
