@@ -1,0 +1,101 @@
+#pragma once
+// Seabed albedo as a periodic, mip-mapped texture in world units.
+//
+// Level 0 is an N x N tile (N a power of two) of texels of side texel_m metres, repeated over the
+// whole plane; texel (i, j) (column i along u, row j along v) covers seabed co-ordinates
+// [i, i+1) x [j, j+1) * texel_m, its value being the mean albedo (0..1) over that square. Level k
+// is the 2^k x 2^k box average of level 0, down to 1 x 1 (the tile's mean albedo), so that a
+// pixel whose footprint on the seabed is f metres reads the level k = log2(f / texel_m): the
+// area average over its footprint, with no aliasing at any range (Williams, "Pyramidal
+// parametrics", SIGGRAPH 1983). Between texels the value is bilinear, between levels linear
+// (trilinear filtering), so the texture is continuous in u, v: a 1 mm camera move shifts the
+// image by the corresponding sub-pixel amount.
+//
+// The four generated scenes are those of the thesis's tank (table 5.2): gravel (pebbles of
+// varied size, albedo and shading on sand), a concrete bottom, a concrete block lying on gravel,
+// and a marked hose pipe lying on gravel. The block and the pipe are painted on the plane (no
+// relief). Each is a function of its seed only. A real photograph can be used instead
+// (data/textures/gravel.png, CC0, scikit-image), mirrored into a seamless tile.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace seahold::scene {
+
+enum class SeabedType { Gravel, ConcreteBottom, ConcreteBlock, HosePipe, Image };
+
+/// "gravel", "concrete_bottom", "concrete_block", "hose_pipe", "image".
+std::string_view seabedTypeName(SeabedType type);
+std::optional<SeabedType> seabedTypeFromName(std::string_view name);
+
+struct TextureOptions {
+  SeabedType type = SeabedType::Gravel;
+  std::uint64_t seed = 1;
+  int tile_texels_log2 = 11;  ///< procedural tile of 2^11 = 2048 texels a side
+  double texel_m = 1.0e-3;    ///< procedural texel side: 1 mm (a pixel is 1.4 mm at 1.1 m)
+  std::string image_path;     ///< for SeabedType::Image: a greyscale image, grey/255 = albedo
+  double image_size_m = 0.6;  ///< ground size of the image's side, metres
+
+  /// Empty when valid, else a sentence naming what is wrong.
+  std::optional<std::string> validate() const;
+};
+
+class SeabedTexture {
+ public:
+  /// Generates the procedural scene or loads the image of `options` (validated by the caller).
+  /// Throws InputError if the image cannot be read.
+  static SeabedTexture generate(const TextureOptions& options);
+  /// A tile from an albedo image: CV_32FC1, square, side a power of two >= 2, values in [0, 1],
+  /// taken as periodic; each texel texel_m metres a side.
+  static SeabedTexture fromAlbedo(const cv::Mat& albedo_f32, double texel_m);
+
+  int size() const { return 1 << log2n_; }
+  int levels() const { return log2n_ + 1; }
+  double texelSize() const { return texel_m_; }
+  double tileSize() const { return texel_m_ * size(); }
+  double meanAlbedo() const { return data_.back(); }
+  /// Level k as an image (a view of the texture's memory), (N >> k) x (N >> k).
+  cv::Mat level(int k) const;
+
+  /// Bilinear value of level k at seabed co-ordinates (u, v) metres.
+  float sampleLevel(int k, double u_m, double v_m) const;
+  /// Trilinear value at (u, v) for a pixel footprint of footprint_m metres on the seabed.
+  float sample(double u_m, double v_m, double footprint_m) const;
+
+  /// For the renderer's inner loop: level k's first texel.
+  const float* levelData(int k) const { return data_.data() + offset_[k]; }
+  int log2Size() const { return log2n_; }
+
+ private:
+  SeabedTexture(std::vector<float> level0, int log2n, double texel_m);
+
+  std::vector<float> data_;         ///< all levels, finest first
+  std::vector<std::size_t> offset_;  ///< start of each level in data_
+  int log2n_ = 0;
+  double texel_m_ = 1.0;
+};
+
+/// Bilinear, periodic lookup in an n x n level (n = 1 << log2n) at texel co-ordinates (s, t)
+/// where texel centres sit at integer + 0.5. |s|, |t| < 2^29.
+inline float bilinearWrap(const float* tex, int log2n, double s, double t) {
+  constexpr double kShift = 536870912.0;  // 2^29, a multiple of every level's size
+  const double ss = s - 0.5 + kShift;
+  const double tt = t - 0.5 + kShift;
+  const auto is = static_cast<std::int64_t>(ss);
+  const auto it = static_cast<std::int64_t>(tt);
+  const float fx = static_cast<float>(ss - static_cast<double>(is));
+  const float fy = static_cast<float>(tt - static_cast<double>(it));
+  const std::int64_t mask = (std::int64_t{1} << log2n) - 1;
+  const std::int64_t i0 = is & mask, i1 = (is + 1) & mask;
+  const float* r0 = tex + ((it & mask) << log2n);
+  const float* r1 = tex + (((it + 1) & mask) << log2n);
+  const float a = r0[i0] + fx * (r0[i1] - r0[i0]);
+  const float b = r1[i0] + fx * (r1[i1] - r1[i0]);
+  return a + fy * (b - a);
+}
+
+}  // namespace seahold::scene
