@@ -77,6 +77,36 @@ TEST(ReducedLaw, KinematicLoopReturnsToTheStart) {
   }
 }
 
+TEST(ReducedLaw, UnderAPersistentTiltOnlyTheCompensatedTaskHoldsStation) {
+  // A9: roll and pitch held by the plant (not by the law) at -0.9 and +2.7 deg. The thesis
+  // task is zeroed d* tan(tilt) off station; the tilt-compensated task at the station.
+  const double phi = -0.9 * M_PI / 180.0, theta = 2.7 * M_PI / 180.0;
+  for (TaskVariant variant : {TaskVariant::thesis, TaskVariant::tilt_compensated}) {
+    ReducedLawOptions opt;
+    opt.pid.K_P << 1, 1, 1, 0, 0, 1;
+    opt.pid.K_D.setZero();
+    opt.pid.K_I.setZero();
+    opt.pid.T_s = 0.1;
+    ReducedTwoHalfDController ctrl(opt);
+    Vec3 p = Vec3::Zero();
+    double psi = 0.0;
+    for (int k = 0; k < 600; ++k) {
+      const Pose dMc = poseFromRpyAndPosition(Vec3(phi, theta, psi), p);
+      const auto cmd = ctrl.update(taskAt(dMc, variant));
+      ASSERT_TRUE(cmd.ok());
+      p += dMc.R * cmd.value->nu_r.head<3>() * opt.pid.T_s;
+      psi += cmd.value->nu_r[3] * opt.pid.T_s;
+    }
+    if (variant == TaskVariant::thesis) {
+      EXPECT_NEAR(p.x(), -3.0 * std::tan(theta), 0.2 * 3.0 * std::tan(theta));
+      EXPECT_NEAR(p.y(), 3.0 * std::tan(phi), 0.2 * 3.0 * std::abs(std::tan(phi)));
+    } else {
+      EXPECT_LT(p.norm(), 1e-6);
+      EXPECT_LT(std::abs(psi), 1e-6);
+    }
+  }
+}
+
 TEST(ReducedLaw, SingularReducedMatrixFailsAndLeavesThePidAlone) {
   ReducedTwoHalfDController ctrl;
   TwoHalfDTask singular = taskAt(poseFromRpyAndPosition(Vec3::Zero(), Vec3(0.1, 0, 0)), TaskVariant::thesis);

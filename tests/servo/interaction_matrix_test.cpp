@@ -114,27 +114,34 @@ TEST(TwoHalfDInteraction, MatchesFiniteDifferencesAtOmegaZero) {
 
 TEST(TwoHalfDInteraction, MatchesFiniteDifferencesAtFortyDegrees) {
   Rng rng(22);
+  int tested = 0;
   for (int i = 0; i < 50; ++i) {
     const PlanarScene scene = test::randomScene(rng, 0.3);
     const Pose dMc{randomRotation(rng, 40.0 * M_PI / 180.0), Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 0.0)};
     if (!twoHalfDTask(measure(scene, dMc), {.d_star = scene.d_star}).ok()) continue;
     expectTaskJacobian(scene, dMc, {.variant = TaskVariant::thesis, .d_star = scene.d_star}, randomTwist(rng));
+    ++tested;
   }
+  EXPECT_GT(tested, 40);
 }
 
 TEST(TwoHalfDInteraction, MatchesFiniteDifferencesOnRandomPoses) {
   Rng rng(23);
+  int tested = 0;
   for (int i = 0; i < 200; ++i) {
     const PlanarScene scene = test::randomScene(rng);
     const Pose dMc{randomRotation(rng, rng.uniform(0.0, 1.0)),
                    Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3))};
     if (!twoHalfDTask(measure(scene, dMc), {.d_star = scene.d_star}).ok()) continue;
     expectTaskJacobian(scene, dMc, {.variant = TaskVariant::thesis, .d_star = scene.d_star}, randomTwist(rng));
+    ++tested;
   }
+  EXPECT_GT(tested, 150);
 }
 
 TEST(TiltCompensatedInteraction, MatchesFiniteDifferences) {
   Rng rng(24);
+  int tested = 0;
   for (int i = 0; i < 200; ++i) {
     const PlanarScene scene = test::randomScene(rng);
     const Vec3 rpy(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-1.0, 1.0));
@@ -143,7 +150,9 @@ TEST(TiltCompensatedInteraction, MatchesFiniteDifferences) {
     const TaskOptions opt{.variant = TaskVariant::tilt_compensated, .d_star = scene.d_star};
     if (!twoHalfDTask(measure(scene, dMc), opt).ok()) continue;
     expectTaskJacobian(scene, dMc, opt, randomTwist(rng));
+    ++tested;
   }
+  EXPECT_GT(tested, 150);
 }
 
 TEST(TiltCompensatedInteraction, MatchesFiniteDifferencesWhenLevel) {
