@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include <Eigen/SVD>
+
 #include "seahold/core/error.hpp"
 #include "seahold/core/rotation.hpp"
-
-#include <Eigen/SVD>
 
 namespace seahold::servo {
 
