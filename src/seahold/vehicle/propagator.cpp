@@ -27,8 +27,9 @@ bool allFinite(const State12& x) {
   return true;
 }
 
-// Within 1e-6 rad of theta = +-pi/2, J2 (2.4) divides by cos(theta) ~ 1e-6.
-bool nearEulerSingularity(const State12& x) { return std::abs(std::cos(x[4])) < 1e-6; }
+// theta lives in ]-pi/2, pi/2[ (2.4): within 1e-6 rad of +-pi/2, or stepped past it, J2
+// divides by cos(theta) <= 1e-6.
+bool nearEulerSingularity(const State12& x) { return std::cos(x[4]) < 1e-6; }
 
 }  // namespace
 

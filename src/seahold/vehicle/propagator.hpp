@@ -12,7 +12,10 @@
 // surge at full thrust 350 x (2 x 1.15 + 0.6) / 1800 = 0.56). So |lambda h| <= 0.03, far inside
 // the RK4 stability region (|lambda h| < 2.78), with a local error of order (lambda h)^5 / 120
 // ~ 2e-10; 10 ms also divides the 200 ms control period and is close to the rig's 6.5 ms step.
-// A 200 ms period costs 20 steps (80 model evaluations).
+// A 200 ms period costs 20 steps (80 model evaluations). The printed ANGUS model is not smooth
+// everywhere: B(3,1) = 30 u/|u| jumps at u = 0 (by 60 u~(|u~| + D_u) N in a current) and |U|
+// has kinks; fixed-step RK4 integrates through such switches with a local first-order error
+// in the step that contains them, which h = 10 ms keeps small.
 #include "seahold/vehicle/vehicle_model.hpp"
 
 namespace seahold::vehicle {
@@ -23,7 +26,7 @@ enum class PropagateStatus {
   ok,
   non_finite_input,   ///< the state, Vc_W or U was not finite on entry; nothing was integrated
   non_finite_state,   ///< a step produced a NaN or infinite state
-  euler_singularity,  ///< the pitch reached |theta| = pi/2 within 1e-6 rad, where J2 is singular
+  euler_singularity,  ///< a step took theta to within 1e-6 rad of +-pi/2 (or past), where J2 is singular
 };
 
 struct PropagateResult {

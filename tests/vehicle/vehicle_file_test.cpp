@@ -1,0 +1,110 @@
+#include "seahold/io/vehicle_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "angus_fixture.hpp"
+#include "seahold/core/error.hpp"
+
+namespace seahold::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class VehicleFileTest : public ::testing::Test {
+ protected:
+  fs::path write(const std::string& text) {
+    const fs::path p = fs::temp_directory_path() /
+                       ("seahold_vehicle_file_test_" + std::to_string(::getpid()) + "_" + std::to_string(n_++) + ".yaml");
+    std::ofstream(p) << text;
+    files_.push_back(p);
+    return p;
+  }
+  void TearDown() override {
+    for (const auto& p : files_) fs::remove(p);
+  }
+  // The shipped ANGUS file with one line's value replaced, or a line added.
+  std::string angusWith(const std::string& pattern, const std::string& replacement) {
+    return std::regex_replace(readText(vehicle::test::vehicleDataFile("angus003")), std::regex(pattern), replacement,
+                              std::regex_constants::format_first_only);
+  }
+  void expectRefused(const std::string& text, const std::string& key) {
+    const fs::path p = write(text);
+    try {
+      readVehicleFile(p);
+      ADD_FAILURE() << "accepted a file with a bad " << key;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+      EXPECT_EQ(e.file(), p.string());
+      EXPECT_FALSE(e.expected().empty());
+    }
+  }
+  std::vector<fs::path> files_;
+  int n_ = 0;
+};
+
+TEST_F(VehicleFileTest, LoadsTheShippedAngusFiles) {
+  const auto six = readVehicleFile(vehicle::test::vehicleDataFile("angus003"));
+  EXPECT_EQ(six.name, "ANGUS 003");
+  const auto& p = std::get<vehicle::SixDofParams>(six.params);
+  EXPECT_DOUBLE_EQ(p.M(3, 1), -30.0);
+  EXPECT_DOUBLE_EQ(p.B_sign_u(2, 0), 30.0);
+  EXPECT_DOUBLE_EQ(p.F_u(0, 3), -340.0);
+  EXPECT_DOUBLE_EQ(p.D[4], 1.1);
+  const auto model = loadVehicleFile(vehicle::test::vehicleDataFile("angus003"));
+  EXPECT_EQ(model->kind(), "six_dof");
+  EXPECT_EQ(model->name(), "ANGUS 003");
+  const auto reduced = loadVehicleFile(vehicle::test::vehicleDataFile("angus003-reduced"));
+  EXPECT_EQ(reduced->kind(), "surge_sway");
+}
+
+TEST_F(VehicleFileTest, OptionalVelocityTermsDefaultToZero) {
+  std::string text = angusWith("E_u:\\n(  - \\[.*\\]\\n){6}", "");
+  const auto d = readVehicleFile(write(text));
+  EXPECT_TRUE(std::get<vehicle::SixDofParams>(d.params).E_u.isZero());
+}
+
+TEST_F(VehicleFileTest, RefusesMalformedFilesNamingTheKey) {
+  expectRefused(angusWith("W: 6027", "W: -6027"), "W");
+  expectRefused(angusWith("B: 6031", "B: -1"), "B");
+  expectRefused(angusWith("H: 0.165", "H: .nan"), "H");
+  expectRefused(angusWith("H: 0.165", "H: tall"), "H");
+  expectRefused(angusWith("  - \\[1800,", "  - [-1800,"), "M[0][0]");
+  expectRefused(angusWith("  - \\[1800,    0,    0,   0,   50,   0\\]\\n", ""), "M");  // 5 rows
+  expectRefused(angusWith("  - \\[1800,    0,    0,   0,   50,   0\\]", "  - [1800, 0, 0, 0, 50]"), "M[0]");
+  expectRefused(angusWith("D: \\[0.6,", "D: [.inf,"), "D[0]");
+  expectRefused(angusWith("D: \\[0.6, 0.6, 0.4, 1.2, 1.1, 0.6\\]", "D: [0.6, 0.6]"), "D");
+  expectRefused(angusWith("D: \\[0.6, 0.6, 0.4, 1.2, 1.1, 0.6\\]", "D: 0.6"), "D");
+  expectRefused(angusWith("model: six_dof", "model: six_dof\nthrusters: 7"), "thrusters");
+  expectRefused(angusWith("model: six_dof", "model: submarine"), "model");
+  expectRefused(angusWith("model: six_dof\\n", ""), "model");
+  expectRefused(angusWith("W: 6027\\n", ""), "W");
+  expectRefused(angusWith("name: ANGUS 003", "name: [ANGUS, 003]"), "name");
+  // The surge/sway keys do not belong to a six-d.o.f. file.
+  expectRefused(angusWith("model: six_dof", "model: six_dof\nM11: 1800"), "M11");
+  expectRefused("model: surge_sway\nname: x\nM11: 1800\nM22: 2200\nB11: -350\nB22: -680\nD_u: 0.6\n"
+                "D_v: 0.6\na1: 500\na2: 200\n",
+                "a3");
+  expectRefused("model: surge_sway\nname: x\nM11: 0\nM22: 2200\nB11: -350\nB22: -680\nD_u: 0.6\n"
+                "D_v: 0.6\na1: 500\na2: 200\na3: 250\n",
+                "M11");
+}
+
+TEST_F(VehicleFileTest, RefusesMissingFilesAndInvalidYaml) {
+  EXPECT_THROW(readVehicleFile("/nonexistent/vehicle.yaml"), InputError);
+  EXPECT_THROW(readVehicleFile(write("model: [six_dof\n")), InputError);
+  EXPECT_THROW(readVehicleFile(write("- just\n- a list\n")), InputError);
+  EXPECT_THROW(readVehicleFile(write("")), InputError);
+}
+
+}  // namespace
+}  // namespace seahold::io
