@@ -1,0 +1,145 @@
+#include "seahold/tracking/consistency.hpp"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "seahold/core/error.hpp"
+#include "seahold/tracking/patch.hpp"
+
+namespace seahold::tracking {
+
+bool makeAffineTemplate(const cv::Mat& first, const Vec2& first_px, int window, AffineTemplate& out) {
+  SEAHOLD_CHECK(first.type() == CV_8UC1, "makeAffineTemplate needs an 8-bit grey image");
+  const int w = window, h = window / 2, wp = window + 2;
+  out.valid = false;
+  const double x = first_px.x() - h - 1, y = first_px.y() - h - 1;
+  if (!patchInside(first, x, y, wp, wp)) return false;
+  std::vector<float> padded(static_cast<std::size_t>(wp * wp));
+  samplePatch(first, x, y, wp, wp, padded.data());
+  const auto n = static_cast<std::size_t>(w * w);
+  out.intensity.resize(n);
+  out.grad_u.resize(n);
+  out.grad_v.resize(n);
+  Eigen::Matrix<double, 6, 6> T = Eigen::Matrix<double, 6, 6>::Zero();
+  double sum = 0, sum2 = 0;
+  for (int r = 0; r < w; ++r) {
+    const float* row = padded.data() + (r + 1) * wp + 1;
+    const double v = r - h;
+    for (int c = 0; c < w; ++c) {
+      const double u = c - h;
+      const std::size_t k = static_cast<std::size_t>(r * w + c);
+      const double iu = 0.5 * (row[c + 1] - row[c - 1]);
+      const double iv = 0.5 * (row[c + wp] - row[c - wp]);
+      out.intensity[k] = row[c];
+      out.grad_u[k] = static_cast<float>(iu);
+      out.grad_v[k] = static_cast<float>(iv);
+      Eigen::Matrix<double, 6, 1> s;
+      s << u * iu, v * iu, u * iv, v * iv, iu, iv;
+      T.selfadjointView<Eigen::Lower>().rankUpdate(s);  // (5.6)
+      sum += row[c];
+      sum2 += static_cast<double>(row[c]) * row[c];
+    }
+  }
+  T = T.selfadjointView<Eigen::Lower>();
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(T);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() ||
+      ldlt.vectorD().minCoeff() <= 1e-9 * ldlt.vectorD().maxCoeff()) {
+    return false;
+  }
+  out.T_inv = ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity());
+  out.mean = sum / static_cast<double>(n);
+  out.sd = std::sqrt(std::max(0.0, sum2 / static_cast<double>(n) - out.mean * out.mean));
+  out.A.setIdentity();
+  out.d = first_px;
+  out.valid = true;
+  return true;
+}
+
+AffineFitResult fitAffine(const cv::Mat& current, AffineTemplate& tmpl, const AffineFitOptions& options) {
+  SEAHOLD_CHECK(current.type() == CV_8UC1, "fitAffine needs an 8-bit grey image");
+  SEAHOLD_CHECK(tmpl.valid, "fitAffine needs a valid template");
+  const int w = options.window, h = options.window / 2;
+  const int n = w * w;
+  AffineFitResult result;
+  const float max_x = static_cast<float>(current.cols - 1) - 1e-3f;
+  const float max_y = static_cast<float>(current.rows - 1) - 1e-3f;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    // The warped window is a parallelogram: it is inside when its four corners are.
+    for (const double cu : {-h, h}) {
+      for (const double cv : {-h, h}) {
+        const Vec2 corner = tmpl.A * Vec2(cu, cv) + tmpl.d;
+        if (!(corner.x() >= 0.0 && corner.y() >= 0.0 && corner.x() < max_x && corner.y() < max_y)) {
+          result.inside = false;
+          return result;
+        }
+      }
+    }
+    const float a11 = static_cast<float>(tmpl.A(0, 0)), a12 = static_cast<float>(tmpl.A(0, 1));
+    const float a21 = static_cast<float>(tmpl.A(1, 0)), a22 = static_cast<float>(tmpl.A(1, 1));
+    const float d1 = static_cast<float>(tmpl.d.x()), d2 = static_cast<float>(tmpl.d.y());
+    float gain = 1.0f, offset = 0.0f;
+    if (options.photometric_normalisation) {
+      float s = 0, s2 = 0;
+      for (int r = 0; r < w; ++r) {
+        const float v = static_cast<float>(r - h);
+        for (int c = 0; c < w; ++c) {
+          const float u = static_cast<float>(c - h);
+          const float j = sampleBilinear(current, a11 * u + a12 * v + d1, a21 * u + a22 * v + d2);
+          s += j;
+          s2 += j * j;
+        }
+      }
+      const float mean_j = s / static_cast<float>(n);
+      const float sd_j = std::sqrt(std::max(0.0f, s2 / static_cast<float>(n) - mean_j * mean_j));
+      if (sd_j > 1e-3f) {
+        gain = static_cast<float>(tmpl.sd) / sd_j;
+        offset = static_cast<float>(tmpl.mean) - gain * mean_j;
+      }
+    }
+    float b[6] = {0, 0, 0, 0, 0, 0};
+    float r2 = 0;
+    for (int r = 0; r < w; ++r) {
+      const float v = static_cast<float>(r - h);
+      for (int c = 0; c < w; ++c) {
+        const float u = static_cast<float>(c - h);
+        const int k = r * w + c;
+        const float j = sampleBilinear(current, a11 * u + a12 * v + d1, a21 * u + a22 * v + d2);
+        const float e = gain * j + offset - tmpl.intensity[static_cast<std::size_t>(k)];
+        const float eu = e * tmpl.grad_u[static_cast<std::size_t>(k)];
+        const float ev = e * tmpl.grad_v[static_cast<std::size_t>(k)];
+        b[0] += u * eu;
+        b[1] += v * eu;
+        b[2] += u * ev;
+        b[3] += v * ev;
+        b[4] += eu;
+        b[5] += ev;
+        r2 += e * e;
+      }
+    }
+    result.rms_grey = std::sqrt(r2 / static_cast<float>(n));
+    result.residual = result.rms_grey / std::max(tmpl.sd, 1e-6);
+    result.iterations = it + 1;
+    Eigen::Matrix<double, 6, 1> a;
+    a << b[0], b[1], b[2], b[3], b[4], b[5];
+    const Eigen::Matrix<double, 6, 1> z = tmpl.T_inv * a;  // (5.6)
+    // Inverse composition: W <- W o W(z)^-1, with W(z): xi -> (I2 + D) xi + dd.
+    Eigen::Matrix2d Az;
+    Az << 1.0 + z(0), z(1), z(2), 1.0 + z(3);
+    const Vec2 dz(z(4), z(5));
+    if (std::abs(Az.determinant()) < 1e-6) return result;
+    const Eigen::Matrix2d Az_inv = Az.inverse();
+    tmpl.d = tmpl.d - tmpl.A * Az_inv * dz;
+    tmpl.A = tmpl.A * Az_inv;
+    const double change = (z.head<4>().cwiseAbs().maxCoeff()) * h + dz.norm();
+    if (!std::isfinite(change)) return result;
+    if (change < options.epsilon) {
+      result.converged = true;
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace seahold::tracking

@@ -1,0 +1,43 @@
+#pragma once
+// A tracked image feature and the reasons a feature can be lost.
+//
+// Positions are in pixels of the image they belong to: u along the columns, v down the rows,
+// with the centre of the top-left pixel at (0, 0) (OpenCV's convention).
+#include <string_view>
+
+#include "seahold/core/types.hpp"
+
+namespace seahold::tracking {
+
+/// Why a feature stopped being tracked. Every lost feature carries exactly one reason, the
+/// first one that applied; `none` while it is tracked.
+enum class LossReason {
+  none,         ///< still tracked
+  left_image,   ///< its window (or a bilinear support of it) left the image
+  diverged,     ///< the iterations of (5.7) did not settle, or ended on a window too unlike the last
+  low_texture,  ///< min eigenvalue of G (5.7) fell below TrackerOptions::min_eigen
+  x84_outlier,  ///< its affine residual against the first frame was rejected by the X84 rule
+};
+
+/// Short lower-case name of a reason ("none", "left_image", ...), as written to tracks.csv.
+std::string_view toString(LossReason reason);
+
+/// Per-feature status, in the sense of OpenCV's status vector of calcOpticalFlowPyrLK.
+enum class FeatureStatus { tracked, lost };
+
+std::string_view toString(FeatureStatus status);
+
+struct Feature {
+  int id = 0;                        ///< stable index, assigned at selection
+  Vec2 first_px = Vec2::Zero();      ///< position in the first frame (the desired position)
+  Vec2 position_px = Vec2::Zero();   ///< position in the latest frame (last known if lost)
+  FeatureStatus status = FeatureStatus::tracked;
+  LossReason reason = LossReason::none;
+  int lost_frame = -1;               ///< index of the frame in which it was lost, -1 if tracked
+  double min_eigen = 0.0;            ///< min eigenvalue of G / window area at selection, (grey/px)^2
+  double residual = 0.0;             ///< affine residual vs the first frame over window contrast (consistency.hpp); 0 if not monitored
+  int iterations = 0;                ///< iterations of (5.7) at the finest level in the latest frame
+  bool tracked() const { return status == FeatureStatus::tracked; }
+};
+
+}  // namespace seahold::tracking
