@@ -13,21 +13,6 @@ namespace {
 constexpr int kGridStep = 16;          // lighting and mip level are interpolated on this grid, px
 constexpr double kMinInverseDepth = 1e-6;  // 1/Z below this (Z > 1 km): the ray misses the seabed
 
-std::uint64_t splitmix(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
-/// Unit Gaussian approximated by the Irwin-Hall sum of four 16-bit uniforms of one 64-bit hash
-/// (variance exactly 1, tails cut at 3.46 sigma).
-float gaussianFromHash(std::uint64_t h) {
-  const std::uint32_t s = static_cast<std::uint32_t>(h & 0xffff) + static_cast<std::uint32_t>((h >> 16) & 0xffff) +
-                          static_cast<std::uint32_t>((h >> 32) & 0xffff) + static_cast<std::uint32_t>(h >> 48);
-  constexpr float kScale = 1.7320508f / 65536.0f;
-  return (static_cast<float>(s) + 2.0f) * kScale - 2.0f * 1.7320508f;
-}
-
 bool finite3(const Vec3& v) { return v.allFinite(); }
 
 }  // namespace
@@ -101,6 +86,14 @@ Renderer::Renderer(const RenderOptions& options, SeabedTexture texture)
   SEAHOLD_CHECK(!options.validate(), options.validate().value_or(""));
   lamp_axis_c_ = options_.lamp.axis_c.normalized();
   lamp_intensity_w_sr_ = options_.lamp.power_w * options_.lamp.level_percent / 100.0 / (4.0 * std::numbers::pi);
+  {
+    Rng rng = Rng::stream(0x5e4504ull, "sensor noise table");
+    noise_table_.resize(kNoiseTableSize);
+    for (float& v : noise_table_) v = static_cast<float>(rng.normal());
+    sigma_dn_.resize(kSigmaTableSize);
+    for (int level = 0; level < kSigmaTableSize; ++level)
+      sigma_dn_[level] = static_cast<float>(std::sqrt(noiseVariance(level + 0.5)));
+  }
   const auto& s = options_.snow;
   if (s.enabled) {
     Rng rng = Rng::stream(s.seed, "marine snow");
@@ -186,21 +179,11 @@ void Renderer::renderRows(const Pose& wMc, double t_s, std::uint64_t noise_seed,
   const int top_level = texture_.levels() - 1;
   const float mean_albedo = static_cast<float>(texture_.meanAlbedo());
 
-  // Pixel -> seabed texel co-ordinates, shifted by whole tiles to keep the numbers small.
+  // Pixel -> seabed texel co-ordinates of level 0: q = Gi p = (s, t, 1) / Z.
   const Mat3 G = plane_.pixelFromSeabed(K, wMc);
-  Mat3 Gi = G.inverse();
+  const Mat3 Gi = Eigen::DiagonalMatrix<double, 3>(1.0 / texture_.texelSize(), 1.0 / texture_.texelSize(), 1.0) *
+                  G.inverse();
   const bool above = plane_.heightAbove(wMc.t) > 0.0;
-  {
-    const Vec3 qc = Gi * Vec3(0.5 * width, 0.5 * height, 1.0);
-    Mat3 T = Mat3::Identity();
-    if (qc.z() > kMinInverseDepth) {
-      const double tile = texture_.tileSize();
-      T(0, 2) = -tile * std::round(qc.x() / qc.z() / tile);
-      T(1, 2) = -tile * std::round(qc.y() / qc.z() / tile);
-    }
-    const Mat3 S = Eigen::DiagonalMatrix<double, 3>(1.0 / texture_.texelSize(), 1.0 / texture_.texelSize(), 1.0);
-    Gi = S * T * Gi;  // now q = Gi p gives (s, t) texels of level 0 times 1/Z
-  }
   const Mat3 Ai = K.Ainv();
   const Vec3 n_up_c = wMc.R.transpose() * plane_.upNormalWorld();
 
@@ -239,57 +222,80 @@ void Renderer::renderRows(const Pose& wMc, double t_s, std::uint64_t noise_seed,
 
   std::vector<Splat> splats;
   snowSplats(wMc, t_s, splats);
-  std::vector<float> row(static_cast<std::size_t>(width));
-  std::vector<float> gain_row(static_cast<std::size_t>(nx) * 3);
+  std::vector<float> row(static_cast<std::size_t>(width)), gain(row.size()), offset(row.size()), lod(row.size());
+  std::vector<float> grid_row(static_cast<std::size_t>(nx) * 3);
   const float* levels[32];
   double level_scale[32];
   for (int k = 0; k <= top_level; ++k) {
     levels[k] = texture_.levelData(k);
-    level_scale[k] = std::ldexp(1.0, -k);
+    level_scale[k] = std::ldexp(65536.0, -k);
   }
-  const auto& sensor = options_.sensor;
-  const float inv_e = static_cast<float>(1.0 / sensor.electrons_per_dn);
-  const float read2 = static_cast<float>(sensor.read_noise_dn * sensor.read_noise_dn);
+  // Sensor noise: per frame a random offset, small odd stride (1..15, cache friendly) and sign
+  // into a table of 2^18 Gaussian draws; idx -> offset + idx * stride (mod 2^18) is a
+  // permutation, so no two pixels of one frame share a draw. Sigma is tabulated per DN.
+  constexpr std::uint32_t kNoiseMask = kNoiseTableSize - 1;
+  const std::uint32_t noise_offset = static_cast<std::uint32_t>(noise_seed) & kNoiseMask;
+  const std::uint32_t noise_stride = ((static_cast<std::uint32_t>(noise_seed >> 32) & 7u) << 1) | 1u;
+  const float noise_sign = ((noise_seed >> 40) & 1u) ? -1.0f : 1.0f;
   constexpr float kInvStep = 1.0f / kGridStep;
 
   for (int y = 0; y < height; ++y) {
-    {  // vertical interpolation of the grid for this row
+    {  // bilinear interpolation of the grid for this row
       const int gj = y / kGridStep;
       const float fy = static_cast<float>(y - gj * kGridStep) * kInvStep;
       const float* r0 = &grid[static_cast<std::size_t>(gj) * nx * 3];
       const float* r1 = r0 + static_cast<std::size_t>(nx) * 3;
-      for (int k = 0; k < nx * 3; ++k) gain_row[k] = r0[k] + fy * (r1[k] - r0[k]);
+      for (int k = 0; k < nx * 3; ++k) grid_row[k] = r0[k] + fy * (r1[k] - r0[k]);
+      for (int gi = 0; gi * kGridStep < width; ++gi) {
+        const float* n0 = &grid_row[static_cast<std::size_t>(gi) * 3];
+        const float g0 = n0[0], dg = (n0[3] - n0[0]) * kInvStep;
+        const float o0 = n0[1], dof = (n0[4] - n0[1]) * kInvStep;
+        const float l0 = n0[2], dl = (n0[5] - n0[2]) * kInvStep;
+        const int xe = std::min(width, (gi + 1) * kGridStep) - gi * kGridStep;
+        float* gp = &gain[static_cast<std::size_t>(gi) * kGridStep];
+        float* op = &offset[static_cast<std::size_t>(gi) * kGridStep];
+        float* lp = &lod[static_cast<std::size_t>(gi) * kGridStep];
+        for (int k = 0; k < xe; ++k) {
+          gp[k] = g0 + dg * static_cast<float>(k);
+          op[k] = o0 + dof * static_cast<float>(k);
+          lp[k] = l0 + dl * static_cast<float>(k);
+        }
+      }
     }
     const double qx0 = Gi(0, 1) * y + Gi(0, 2), qy0 = Gi(1, 1) * y + Gi(1, 2), qz0 = Gi(2, 1) * y + Gi(2, 2);
     const double dqx = Gi(0, 0), dqy = Gi(1, 0), dqz = Gi(2, 0);
     for (int x = 0; x < width; ++x) {
-      const int gi = x / kGridStep;
-      const float fx = static_cast<float>(x - gi * kGridStep) * kInvStep;
-      const float* n0 = &gain_row[static_cast<std::size_t>(gi) * 3];
-      const float gain = n0[0] + fx * (n0[3] - n0[0]);
-      const float offset = n0[1] + fx * (n0[4] - n0[1]);
       float albedo = 0.0f;
       const double qz = qz0 + dqz * x;
-      if (qz > kMinInverseDepth && gain > 0.0f) {
+      if (qz > kMinInverseDepth && gain[x] > 0.0f) {
         const double iz = 1.0 / qz;
         const double s = (qx0 + dqx * x) * iz, t = (qy0 + dqy * x) * iz;
-        const float lod = n0[2] + fx * (n0[5] - n0[2]);
-        if (lod <= 0.0f) {
-          albedo = bilinearWrap(levels[0], log2n, s, t);
+        const float l = lod[x];
+        if (l <= 0.0f) {
+          albedo = bilinearFixed(levels[0], log2n, toFixed(s), toFixed(t));
         } else {
-          const int k = static_cast<int>(lod);
-          if (k >= top_level) {
+          const int k = static_cast<int>(l);
+          // Blend two levels only over the middle half of each octave ("brilinear"): the
+          // weight stays continuous in the footprint and most pixels read a single level.
+          const float f = std::clamp(2.0f * (l - static_cast<float>(k)) - 0.5f, 0.0f, 1.0f);
+          const int kk = f >= 1.0f ? k + 1 : k;
+          if (kk >= top_level) {
             albedo = mean_albedo;
           } else {
-            const float f = lod - static_cast<float>(k);
-            const double sc = level_scale[k];
-            const float a = bilinearWrap(levels[k], log2n - k, s * sc, t * sc);
-            const float b = bilinearWrap(levels[k + 1], log2n - k - 1, s * sc * 0.5, t * sc * 0.5);
-            albedo = a + f * (b - a);
+            const double sc = level_scale[kk];
+            albedo = bilinearFixed(levels[kk], log2n - kk, static_cast<std::int64_t>(s * sc),
+                                   static_cast<std::int64_t>(t * sc));
+            if (f > 0.0f && f < 1.0f) {
+              const float b = k + 1 >= top_level
+                                  ? mean_albedo
+                                  : bilinearFixed(levels[k + 1], log2n - k - 1, static_cast<std::int64_t>(s * sc * 0.5),
+                                                  static_cast<std::int64_t>(t * sc * 0.5));
+              albedo += f * (b - albedo);
+            }
           }
         }
       }
-      row[x] = albedo * gain + offset;
+      row[x] = albedo * gain[x] + offset[x];
     }
     for (const Splat& sp : splats) {
       const double dy = y - sp.cy, reach = 3.0 * sp.sigma;
@@ -307,14 +313,13 @@ void Renderer::renderRows(const Pose& wMc, double t_s, std::uint64_t noise_seed,
     if constexpr (std::is_same_v<Out, float>) {
       std::copy(row.begin(), row.end(), dst);
     } else {
-      std::uint64_t counter = noise_seed + static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(width) *
-                                               0x9e3779b97f4a7c15ull;
+      std::uint32_t idx = noise_offset + static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(width) * noise_stride;
       for (int x = 0; x < width; ++x) {
         float v = row[x];
         if constexpr (kNoise) {
-          counter += 0x9e3779b97f4a7c15ull;
-          const float sd = std::sqrt(std::max(v, 0.0f) * inv_e + read2);
-          v += sd * gaussianFromHash(splitmix(counter));
+          const int level = std::clamp(static_cast<int>(v), 0, kSigmaTableSize - 1);
+          v += noise_sign * sigma_dn_[level] * noise_table_[idx & kNoiseMask];
+          idx += noise_stride;
         }
         v = std::clamp(v, 0.0f, 255.0f);
         dst[x] = static_cast<Out>(static_cast<int>(v + 0.5f));

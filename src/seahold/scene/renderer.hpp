@@ -26,8 +26,12 @@
 // like the seabed, drifting with the water; drawn as small Gaussian discs over the seabed.
 //
 // Sensor: S electrons-equivalent with shot noise (variance S / e_per_dn, DN^2) and read noise
-// (sigma_r DN), a Gaussian approximation of the Poisson count; then rounding to 8 bits and
-// clipping to [0, 255], so a dim frame is noisy and an over-lit one saturates.
+// (sigma_r DN), a Gaussian approximation of the Poisson count, sigma taken at the signal's DN
+// (floor + 0.5); then rounding to 8 bits and clipping to [0, 255], so a dim frame is noisy and an
+// over-lit one saturates. The Gaussian draws come from a table of 2^18 draws fixed at
+// construction, which each frame visits in an order (offset, odd stride 1..15, sign) drawn from
+// the frame's noise stream: a frame's draws are distinct, two frames' are the same draws
+// re-ordered (4 million orders).
 //
 // Geometry: camera pose wMc in the world W (NED, z down); camera frame x along the columns, y
 // along the rows, z along the optical axis; a level down-looking camera has wRc = I. Pixel
@@ -146,6 +150,10 @@ class Renderer {
   SeabedTexture texture_;
   Vec3 lamp_axis_c_;
   double lamp_intensity_w_sr_ = 0.0;
+  static constexpr std::uint32_t kNoiseTableSize = 1u << 18;
+  static constexpr int kSigmaTableSize = 512;
+  std::vector<float> noise_table_;  ///< unit Gaussian draws
+  std::vector<float> sigma_dn_;     ///< noise sigma at signal level + 0.5 DN
   std::vector<Vec3> snow_p0_w_, snow_v_w_;
   std::vector<double> snow_radius_m_;
 };

@@ -40,30 +40,55 @@ double latticeValue(std::uint64_t seed, std::int64_t i, std::int64_t j) {
 
 double smooth(double f) { return f * f * f * (f * (f * 6.0 - 15.0) + 10.0); }
 
-/// Value noise in [-1, 1], periodic with `period` lattice cells over x, y in [0, 1) of the tile.
-double valueNoise(std::uint64_t seed, double x, double y, int period) {
-  const double X = x * period, Y = y * period;
-  const double fx0 = std::floor(X), fy0 = std::floor(Y);
-  const auto i = static_cast<std::int64_t>(fx0), j = static_cast<std::int64_t>(fy0);
-  const double fx = smooth(X - fx0), fy = smooth(Y - fy0);
-  auto wrap = [period](std::int64_t k) { return ((k % period) + period) % period; };
-  const double v00 = latticeValue(seed, wrap(i), wrap(j)), v10 = latticeValue(seed, wrap(i + 1), wrap(j));
-  const double v01 = latticeValue(seed, wrap(i), wrap(j + 1)), v11 = latticeValue(seed, wrap(i + 1), wrap(j + 1));
-  const double a = v00 + fx * (v10 - v00), b = v01 + fx * (v11 - v01);
-  return a + fy * (b - a);
-}
-
-/// Fractal sum of `octaves` noises, base period `period` cells a tile, each octave twice as fine
-/// and `gain` times as strong; about [-1, 1].
-double fbm(std::uint64_t seed, double x, double y, int period, int octaves, double gain = 0.5) {
-  double sum = 0.0, amp = 1.0, norm = 0.0;
-  for (int o = 0; o < octaves; ++o) {
-    sum += amp * valueNoise(mix64(seed + o), x, y, period << o);
-    norm += amp;
-    amp *= gain;
+/// Value noise in [-1, 1], periodic with `period` (a power of two) lattice cells over the tile
+/// co-ordinates x, y in [0, 1); the lattice values are tabulated once.
+class NoiseLayer {
+ public:
+  NoiseLayer(std::uint64_t seed, int period) : period_(period), table_(static_cast<std::size_t>(period) * period) {
+    for (int j = 0; j < period; ++j)
+      for (int i = 0; i < period; ++i) table_[static_cast<std::size_t>(j) * period + i] = static_cast<float>(latticeValue(seed, i, j));
   }
-  return sum / norm;
-}
+  double operator()(double x, double y) const {
+    const double X = x * period_, Y = y * period_;
+    const double fx0 = std::floor(X), fy0 = std::floor(Y);
+    const auto i = static_cast<std::int64_t>(fx0), j = static_cast<std::int64_t>(fy0);
+    const double fx = smooth(X - fx0), fy = smooth(Y - fy0);
+    const std::int64_t m = period_ - 1;
+    auto at = [&](std::int64_t a, std::int64_t b) { return table_[static_cast<std::size_t>(((b & m) * period_) + (a & m))]; };
+    const double v00 = at(i, j), v10 = at(i + 1, j), v01 = at(i, j + 1), v11 = at(i + 1, j + 1);
+    const double a = v00 + fx * (v10 - v00), b = v01 + fx * (v11 - v01);
+    return a + fy * (b - a);
+  }
+
+ private:
+  int period_;
+  std::vector<float> table_;
+};
+
+/// Fractal sum of `octaves` noise layers, base period `period` cells a tile, each octave twice as
+/// fine and `gain` times as strong; about [-1, 1].
+class Fbm {
+ public:
+  Fbm(std::uint64_t seed, int period, int octaves, double gain = 0.5) {
+    double amp = 1.0;
+    for (int o = 0; o < octaves; ++o) {
+      layers_.emplace_back(mix64(seed + o), period << o);
+      amps_.push_back(amp);
+      norm_ += amp;
+      amp *= gain;
+    }
+  }
+  double operator()(double x, double y) const {
+    double sum = 0.0;
+    for (std::size_t o = 0; o < layers_.size(); ++o) sum += amps_[o] * layers_[o](x, y);
+    return sum / norm_;
+  }
+
+ private:
+  std::vector<NoiseLayer> layers_;
+  std::vector<double> amps_;
+  double norm_ = 0.0;
+};
 
 // ---- painting helpers ------------------------------------------------------------------------
 
@@ -91,11 +116,13 @@ double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
 /// Sand: fine grain and broad patches, albedo about 0.45.
 void paintSand(Canvas& c, std::uint64_t seed) {
   const double inv = 1.0 / c.n;
+  const Fbm fbm(seed, 4, 3);
+  const NoiseLayer grain_noise(mix64(seed + 99), c.n / 2);
   for (int j = 0; j < c.n; ++j)
     for (int i = 0; i < c.n; ++i) {
       const double x = (i + 0.5) * inv, y = (j + 0.5) * inv;
-      const double broad = fbm(seed, x, y, 4, 3);
-      const double grain = valueNoise(mix64(seed + 99), x, y, c.n / 2);
+      const double broad = fbm(x, y);
+      const double grain = grain_noise(x, y);
       c.a[static_cast<std::size_t>(j) * c.n + i] = static_cast<float>(0.45 + 0.08 * broad + 0.07 * grain);
     }
 }
@@ -104,6 +131,7 @@ void paintSand(Canvas& c, std::uint64_t seed) {
 /// domes lit from above, with a contact shadow on the sand; painted in random order.
 void paintPebbles(Canvas& c, Rng& rng, double coverage) {
   const double tile = c.n * c.texel_m;
+  const NoiseLayer speckle_noise(rng.engine()(), c.n / 4);
   double area = 0.0;
   while (area < coverage * tile * tile) {
     const double r = std::clamp(std::exp(rng.normal(std::log(0.008), 0.45)), 0.003, 0.03);
@@ -111,7 +139,7 @@ void paintPebbles(Canvas& c, Rng& rng, double coverage) {
     const double theta = rng.uniform(0.0, std::numbers::pi);
     const double cu = rng.uniform(0.0, tile), cv = rng.uniform(0.0, tile);
     const double albedo = 0.12 + 0.6 * std::pow(rng.uniform(), 1.3);
-    const std::uint64_t speckle_seed = rng.engine()();
+    const double speckle_du = rng.uniform(0.0, tile), speckle_dv = rng.uniform(0.0, tile);
     const double ca = std::cos(theta), sa = std::sin(theta);
     const double a = r, b = r * elong;
     area += std::numbers::pi * a * b;
@@ -132,7 +160,7 @@ void paintPebbles(Canvas& c, Rng& rng, double coverage) {
       // Dome normal lit from slightly off the vertical (the lamp beside the camera).
       const double nx = x * (1.0 - nz), ny = y * (1.0 - nz);
       const double lit = std::clamp(0.3 + 0.7 * (0.93 * nz + 0.25 * nx + 0.15 * ny), 0.15, 1.1);
-      const double speck = valueNoise(speckle_seed, (cu + du) / tile, (cv + dv) / tile, c.n / 3);
+      const double speck = speckle_noise((cu + du + speckle_du) / tile, (cv + dv + speckle_dv) / tile);
       const double value = albedo * lit * (1.0 + 0.12 * speck);
       px = static_cast<float>(px + cover * (value - px));
     });
@@ -142,11 +170,13 @@ void paintPebbles(Canvas& c, Rng& rng, double coverage) {
 /// Concrete: grey with stains, roughness, aggregate specks and dark pores.
 void paintConcrete(Canvas& c, Rng& rng, std::uint64_t seed, double base) {
   const double inv = 1.0 / c.n;
+  const Fbm stain_noise(seed, 4, 4, 0.6);
+  const Fbm rough_noise(mix64(seed + 7), c.n / 16, 3, 0.7);
   for (int j = 0; j < c.n; ++j)
     for (int i = 0; i < c.n; ++i) {
       const double x = (i + 0.5) * inv, y = (j + 0.5) * inv;
-      const double stain = fbm(seed, x, y, 3, 4, 0.6);
-      const double rough = fbm(mix64(seed + 7), x, y, c.n / 16, 3, 0.7);
+      const double stain = stain_noise(x, y);
+      const double rough = rough_noise(x, y);
       c.a[static_cast<std::size_t>(j) * c.n + i] = static_cast<float>(base + 0.07 * stain + 0.05 * rough);
     }
   const double tile = c.n * c.texel_m;
@@ -259,20 +289,26 @@ SeabedTexture::SeabedTexture(std::vector<float> level0, int log2n, double texel_
     : log2n_(log2n), texel_m_(texel_m) {
   const std::size_t n = std::size_t{1} << log2n;
   std::size_t total = 0;
-  for (int k = 0; k <= log2n; ++k) total += (n >> k) * (n >> k);
+  for (int k = 0; k <= log2n; ++k) total += ((n >> k) + 1) * ((n >> k) + 1);
   data_.resize(total);
-  std::copy(level0.begin(), level0.end(), data_.begin());
   offset_.push_back(0);
-  for (int k = 1; k <= log2n; ++k) {
-    const std::size_t np = n >> (k - 1), nk = n >> k;
-    offset_.push_back(offset_.back() + np * np);
-    const float* src = data_.data() + offset_[k - 1];
+  for (int k = 0; k <= log2n; ++k) {
+    const std::size_t nk = n >> k, stride = nk + 1;
+    if (k > 0) offset_.push_back(offset_.back() + (2 * nk + 1) * (2 * nk + 1));
     float* dst = data_.data() + offset_[k];
-    for (std::size_t j = 0; j < nk; ++j)
-      for (std::size_t i = 0; i < nk; ++i) {
-        const float* s = src + 2 * j * np + 2 * i;
-        dst[j * nk + i] = 0.25f * (s[0] + s[1] + s[np] + s[np + 1]);
-      }
+    if (k == 0) {
+      for (std::size_t j = 0; j < n; ++j) std::copy_n(level0.data() + j * n, n, dst + j * stride);
+    } else {
+      const std::size_t src_stride = 2 * nk + 1;
+      const float* src = data_.data() + offset_[k - 1];
+      for (std::size_t j = 0; j < nk; ++j)
+        for (std::size_t i = 0; i < nk; ++i) {
+          const float* s = src + 2 * j * src_stride + 2 * i;
+          dst[j * stride + i] = 0.25f * (s[0] + s[1] + s[src_stride] + s[src_stride + 1]);
+        }
+    }
+    for (std::size_t j = 0; j < nk; ++j) dst[j * stride + nk] = dst[j * stride];
+    std::copy_n(dst, stride, dst + nk * stride);
   }
 }
 
@@ -332,13 +368,13 @@ SeabedTexture SeabedTexture::generate(const TextureOptions& options) {
 cv::Mat SeabedTexture::level(int k) const {
   SEAHOLD_CHECK(k >= 0 && k < levels(), "mip level out of range");
   const int nk = size() >> k;
-  return cv::Mat(nk, nk, CV_32FC1, const_cast<float*>(levelData(k)));
+  return cv::Mat(nk, nk, CV_32FC1, const_cast<float*>(levelData(k)), (nk + 1) * sizeof(float));
 }
 
 float SeabedTexture::sampleLevel(int k, double u_m, double v_m) const {
   SEAHOLD_CHECK(k >= 0 && k < levels(), "mip level out of range");
-  const double scale = 1.0 / (texel_m_ * static_cast<double>(1 << k));
-  return bilinearWrap(levelData(k), log2n_ - k, u_m * scale, v_m * scale);
+  const double scale = 1.0 / (texel_m_ * static_cast<double>(std::int64_t{1} << k));
+  return bilinearFixed(levelData(k), log2n_ - k, toFixed(u_m * scale), toFixed(v_m * scale));
 }
 
 float SeabedTexture::sample(double u_m, double v_m, double footprint_m) const {

@@ -66,7 +66,8 @@ class SeabedTexture {
   /// Trilinear value at (u, v) for a pixel footprint of footprint_m metres on the seabed.
   float sample(double u_m, double v_m, double footprint_m) const;
 
-  /// For the renderer's inner loop: level k's first texel.
+  /// For the renderer's inner loop: level k's first texel (rows of (N >> k) + 1 texels, see
+  /// bilinearFixed).
   const float* levelData(int k) const { return data_.data() + offset_[k]; }
   int log2Size() const { return log2n_; }
 
@@ -79,22 +80,23 @@ class SeabedTexture {
   double texel_m_ = 1.0;
 };
 
-/// Bilinear, periodic lookup in an n x n level (n = 1 << log2n) at texel co-ordinates (s, t)
-/// where texel centres sit at integer + 0.5. |s|, |t| < 2^29.
-inline float bilinearWrap(const float* tex, int log2n, double s, double t) {
-  constexpr double kShift = 536870912.0;  // 2^29, a multiple of every level's size
-  const double ss = s - 0.5 + kShift;
-  const double tt = t - 0.5 + kShift;
-  const auto is = static_cast<std::int64_t>(ss);
-  const auto it = static_cast<std::int64_t>(tt);
-  const float fx = static_cast<float>(ss - static_cast<double>(is));
-  const float fy = static_cast<float>(tt - static_cast<double>(it));
+/// Texel co-ordinates in 48.16 fixed point (truncated: the error is below 2^-16 texel).
+inline std::int64_t toFixed(double s) { return static_cast<std::int64_t>(s * 65536.0); }
+
+/// Bilinear, periodic lookup in a level of side n = 1 << log2n whose rows are padded to n + 1
+/// texels with a copy of the first column, plus an extra row copying the first, at that level's
+/// fixed-point texel co-ordinates (s_fx, t_fx) (texel centres at integer + 0.5).
+inline float bilinearFixed(const float* tex, int log2n, std::int64_t s_fx, std::int64_t t_fx) {
+  const std::int64_t s = s_fx - 32768, t = t_fx - 32768;
   const std::int64_t mask = (std::int64_t{1} << log2n) - 1;
-  const std::int64_t i0 = is & mask, i1 = (is + 1) & mask;
-  const float* r0 = tex + ((it & mask) << log2n);
-  const float* r1 = tex + (((it + 1) & mask) << log2n);
-  const float a = r0[i0] + fx * (r0[i1] - r0[i0]);
-  const float b = r1[i0] + fx * (r1[i1] - r1[i0]);
+  const std::int64_t i = (s >> 16) & mask, j = (t >> 16) & mask;
+  constexpr float kInv = 1.0f / 65536.0f;
+  const float fx = static_cast<float>(static_cast<std::int32_t>(s & 0xffff)) * kInv;
+  const float fy = static_cast<float>(static_cast<std::int32_t>(t & 0xffff)) * kInv;
+  const std::int64_t stride = mask + 2;
+  const float* p = tex + j * stride + i;
+  const float a = p[0] + fx * (p[1] - p[0]);
+  const float b = p[stride] + fx * (p[stride + 1] - p[stride]);
   return a + fy * (b - a);
 }
 
