@@ -31,13 +31,16 @@ add_compile_definitions(SEAHOLD_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 include(cmake/seahold_module.cmake)
 
 # Modules in data-flow order; each folder defines seahold_<module> and seahold::<module>.
-foreach(module core vehicle rig camera geometry scene tracking servo io sim experiments)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/src/seahold/${module}/CMakeLists.txt)
+# SEAHOLD_MODULES restricts the build to some of them (and their tests), for partial builds.
+set(SEAHOLD_ALL_MODULES core vehicle rig camera geometry scene tracking servo io sim experiments)
+set(SEAHOLD_MODULES "${SEAHOLD_ALL_MODULES}" CACHE STRING "Modules to build")
+foreach(module ${SEAHOLD_ALL_MODULES})
+  if(module IN_LIST SEAHOLD_MODULES AND EXISTS ${CMAKE_SOURCE_DIR}/src/seahold/${module}/CMakeLists.txt)
     add_subdirectory(src/seahold/${module})
   endif()
 endforeach()
 
-if(EXISTS ${CMAKE_SOURCE_DIR}/apps/seahold/CMakeLists.txt)
+if(TARGET seahold_experiments AND EXISTS ${CMAKE_SOURCE_DIR}/apps/seahold/CMakeLists.txt)
   add_subdirectory(apps/seahold)
 endif()
 

@@ -1,0 +1,2 @@
+add_executable(seahold main.cpp run_folder.cpp cmd_run.cpp cmd_sweep.cpp cmd_reproduce.cpp)
+target_link_libraries(seahold PRIVATE seahold::experiments seahold::sim seahold::io CLI11::CLI11 spdlog::spdlog fmt::fmt)

@@ -1,0 +1,79 @@
+// seahold run [SCENARIO.yaml] [--preset NAME] [--set key=value ...] [--out DIR] [--figures]
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "run_folder.hpp"
+#include "seahold/io/scenario.hpp"
+#include "seahold/sim/run.hpp"
+
+namespace seahold::app {
+
+namespace {
+
+constexpr const char* kDefaultPreset = "ch6-run1";
+
+struct RunArgs {
+  std::string scenario_file;
+  std::string preset;
+  std::vector<std::string> sets;
+  std::string out;
+  bool figures = false;
+};
+
+void runCommand(const RunArgs& a) {
+  io::ScenarioRequest req;
+  if (!a.scenario_file.empty()) req.file = a.scenario_file;
+  else req.preset = a.preset.empty() ? kDefaultPreset : a.preset;
+  req.sets = a.sets;
+  const io::Scenario sc = io::loadScenario(req);
+
+  const std::filesystem::path out = a.out.empty() ? defaultRunFolder(sc.name) : std::filesystem::path(a.out);
+  prepareRunFolder(out);
+  std::printf("seahold run: %s — %s\n  writing %s\n", sc.name.c_str(), sc.description.c_str(), out.c_str());
+
+  sim::RunOptions opt;
+  opt.out_dir = out;
+  opt.stop = &stopRequested();
+  if (::isatty(::fileno(stderr))) {
+    opt.progress = [](double t, double duration) {
+      std::fprintf(stderr, "\r  t = %7.1f / %.0f s", t, duration);
+      std::fflush(stderr);
+    };
+  }
+  const sim::Outcome o = sim::runScenario(sc, opt);
+  if (opt.progress) std::fprintf(stderr, "\r%40s\r", "");
+  std::printf("  %s\n", o.briefReport().c_str());
+  if (a.figures) drawRunFigures(out);
+}
+
+}  // namespace
+
+void registerRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one closed-loop station-keeping simulation");
+  cmd->add_option("scenario", args->scenario_file, "Scenario YAML file (default: the default preset)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--preset", args->preset, "Built-in scenario to run (see `seahold presets`)");
+  cmd->add_option("--set", args->sets, "Override a key with a YAML value, e.g. --set control.Ts=0.1")
+      ->allow_extra_args(false);
+  cmd->add_option("--out", args->out, "Run folder (default runs/<scenario>-<timestamp>)");
+  cmd->add_flag("--figures", args->figures, "Draw figures/*.png (needs /usr/bin/python3 with matplotlib)");
+  cmd->callback([args] { runCommand(*args); });
+}
+
+void registerPresetsCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("presets", "List the built-in scenarios");
+  cmd->callback([] {
+    for (const auto& [name, description] : io::listPresets())
+      std::printf("%-28s %s\n", name.c_str(), description.c_str());
+  });
+}
+
+}  // namespace seahold::app

@@ -1,0 +1,357 @@
+// seahold track INPUT --out DIR [--features N] [--window W] [--levels L] [--x84 on|off]
+//                              [--camera FILE] [--photometric]
+// Runs the chapter 5 tracker and the homography estimation on real footage: a video file or a
+// folder of images (any format OpenCV reads). Writes, each atomically (temporary name, then
+// rename):
+//   tracks.csv   frame,id,u,v,status,reason            one row per frame and feature
+//   motion.csv   frame,n_tracked,h11..h33 (pixel homography first -> this frame, h33 = 1),
+//                roll_deg,pitch_deg,yaw_deg (cRd), t_over_d_x..z (ctd/d), n_x..n_z (n_d),
+//                z_over_zstar (at the centroid of the tracked features); empty fields when
+//                fewer than 4 features remain or the estimate fails
+//   overlay.mp4  the frames with tracked features (green), their desired positions (blue) and
+//                lost features (red)
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include "commands.hpp"
+#include "seahold/camera/pinhole.hpp"
+#include "seahold/core/error.hpp"
+#include "seahold/core/random.hpp"
+#include "seahold/core/rotation.hpp"
+#include "seahold/geometry/depth_ratio.hpp"
+#include "seahold/geometry/robust_homography.hpp"
+#include "seahold/geometry/tsai_decomposition.hpp"
+#include "seahold/io/atomic_file.hpp"
+#include "seahold/tracking/tracker.hpp"
+
+namespace seahold::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrackArgs {
+  std::string input;
+  std::string out;
+  int features = 20;
+  int window = 21;
+  int levels = 1;
+  std::string x84 = "on";
+  std::string camera_file;
+  bool photometric = false;
+};
+
+/// Frames of a video file or of a folder of images, converted to 8-bit grey.
+class FrameSource {
+ public:
+  explicit FrameSource(const fs::path& input) : input_(input) {
+    std::error_code ec;
+    if (!fs::exists(input, ec)) throw InputError(input.string(), "INPUT", input.string(), "an existing video file or folder of images");
+    if (fs::is_directory(input, ec)) {
+      for (const auto& entry : fs::directory_iterator(input)) {
+        if (entry.is_regular_file() && entry.file_size() > 0 && cv::haveImageReader(entry.path().string())) {
+          files_.push_back(entry.path());
+        }
+      }
+      std::sort(files_.begin(), files_.end());
+      if (files_.empty()) throw InputError(input.string(), "INPUT", input.string(), "a folder holding images OpenCV can read");
+      return;
+    }
+    if (fs::file_size(input, ec) == 0) throw InputError(input.string(), "INPUT", "a zero-length file", "a video file or an image");
+    if (cv::haveImageReader(input.string())) {
+      files_.push_back(input);
+      return;
+    }
+    if (!video_.open(input.string()) || !video_.isOpened()) {
+      throw InputError(input.string(), "INPUT", input.string(), "a video file or an image OpenCV can read");
+    }
+    announced_ = static_cast<int>(video_.get(cv::CAP_PROP_FRAME_COUNT));
+    const double fps = video_.get(cv::CAP_PROP_FPS);
+    if (fps > 0.0 && std::isfinite(fps)) fps_ = fps;
+  }
+
+  /// The next frame, or nullopt at the end; `end_` then says why if it ended abnormally.
+  std::optional<cv::Mat> next() {
+    cv::Mat raw;
+    if (video_.isOpened()) {
+      if (!video_.read(raw) || raw.empty()) {
+        if (announced_ > 0 && index_ < announced_) {
+          end_ = fmt::format("the video ended after {} frames of the {} it announced", index_, announced_);
+        }
+        return std::nullopt;
+      }
+    } else {
+      if (index_ >= static_cast<int>(files_.size())) return std::nullopt;
+      const fs::path& file = files_[static_cast<std::size_t>(index_)];
+      raw = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+      if (raw.empty()) {
+        end_ = fmt::format("{} could not be read", file.string());
+        return std::nullopt;
+      }
+    }
+    ++index_;
+    return toGrey(raw);
+  }
+
+  double fps() const { return fps_; }
+  const std::string& end() const { return end_; }
+  std::string frameName(int i) const {
+    return files_.empty() ? fmt::format("frame {}", i) : files_[static_cast<std::size_t>(i)].filename().string();
+  }
+
+ private:
+  cv::Mat toGrey(const cv::Mat& raw) {
+    cv::Mat grey;
+    if (raw.channels() == 3) cv::cvtColor(raw, grey, cv::COLOR_BGR2GRAY);
+    else if (raw.channels() == 4) cv::cvtColor(raw, grey, cv::COLOR_BGRA2GRAY);
+    else grey = raw;
+    if (grey.depth() == CV_8U) return grey;
+    cv::Mat out;
+    if (grey.depth() == CV_16U) {
+      if (!warned_depth_) spdlog::warn("seahold track: 16-bit images, converted to 8 bits (divided by 256)");
+      grey.convertTo(out, CV_8U, 1.0 / 256.0);
+    } else {
+      double lo = 0, hi = 0;
+      cv::minMaxLoc(grey, &lo, &hi);
+      if (!warned_depth_) spdlog::warn("seahold track: images of depth {} rescaled from [{}, {}] to 8 bits", grey.depth(), lo, hi);
+      grey.convertTo(out, CV_8U, hi > lo ? 255.0 / (hi - lo) : 1.0, hi > lo ? -255.0 * lo / (hi - lo) : 0.0);
+    }
+    warned_depth_ = true;
+    return out;
+  }
+
+  fs::path input_;
+  std::vector<fs::path> files_;
+  cv::VideoCapture video_;
+  int index_ = 0;
+  int announced_ = 0;
+  double fps_ = 10.0;
+  bool warned_depth_ = false;
+  std::string end_;
+};
+
+camera::Intrinsics loadCamera(const std::string& file) {
+  camera::Intrinsics K;
+  if (file.empty()) return K;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, "", "", std::string("a readable YAML camera file (") + e.what() + ")");
+  }
+  if (!root.IsMap()) throw InputError(file, "", "", "a YAML map with alpha_x, alpha_y, skew, x0, y0, width, height");
+  auto number = [&](const char* key, double& value) {
+    if (!root[key]) return;
+    try {
+      value = root[key].as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(file, key, root[key].Scalar(), "a number");
+    }
+  };
+  auto integer = [&](const char* key, int& value) {
+    if (!root[key]) return;
+    try {
+      value = root[key].as<int>();
+    } catch (const YAML::Exception&) {
+      throw InputError(file, key, root[key].Scalar(), "an integer");
+    }
+  };
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    static const std::vector<std::string> known = {"alpha_x", "alpha_y", "skew", "x0", "y0", "width", "height"};
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      throw InputError(file, key, kv.second.IsScalar() ? kv.second.Scalar() : "", "one of alpha_x, alpha_y, skew, x0, y0, width, height");
+    }
+  }
+  number("alpha_x", K.alpha_x);
+  number("alpha_y", K.alpha_y);
+  number("skew", K.skew);
+  number("x0", K.x0);
+  number("y0", K.y0);
+  integer("width", K.width);
+  integer("height", K.height);
+  if (const auto problem = K.validate()) throw InputError(file, "", "", *problem);
+  return K;
+}
+
+std::string fixed(double v) { return fmt::format("{:.6g}", v); }
+
+/// One row of motion.csv after the frame and n_tracked columns (empty fields if no estimate).
+std::string motionFields(const tracking::Tracker& tracker, const camera::Intrinsics& K, Rng& rng, Vec3& prior_n_d) {
+  constexpr int kFields = 9 + 3 + 3 + 3 + 1;
+  const std::string empty = std::string(kFields - 1, ',');
+  std::vector<Vec2> m_d, m_c;
+  for (const auto& f : tracker.features()) {
+    if (!f.tracked()) continue;
+    m_d.push_back(camera::normalisedFromPixel(K, f.first_px));
+    m_c.push_back(camera::normalisedFromPixel(K, f.position_px));
+  }
+  if (m_d.size() < 4) return empty;
+  const auto fit = geometry::fitHomographyRobust(m_d, m_c, rng);  // (R3.6)
+  if (!fit) return empty;
+  const Mat3& H = fit->H;
+  Mat3 Hp = K.A() * H * K.Ainv();
+  if (std::abs(Hp(2, 2)) < 1e-12) return empty;
+  Hp /= Hp(2, 2);
+  std::string row;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) row += (row.empty() ? "" : ",") + fixed(Hp(r, c));
+  const geometry::TsaiResult tsai = geometry::decomposeHomographyTsai(H);
+  const auto motion = tsai.ok() ? geometry::selectMotion(tsai, m_d, prior_n_d) : std::nullopt;
+  if (!motion) return row + std::string(kFields - 9, ',');
+  if (tsai.normal_observable) prior_n_d = motion->n_d;
+  const Vec3 rpy_deg = rpyFromRotation(motion->cRd) * (180.0 / M_PI);
+  for (int i = 0; i < 3; ++i) row += "," + fixed(rpy_deg(i));
+  for (int i = 0; i < 3; ++i) row += "," + fixed(motion->ctd_over_d(i));
+  for (int i = 0; i < 3; ++i) row += "," + fixed(motion->n_d(i));
+  Vec2 centroid_d = Vec2::Zero();
+  for (const Vec2& m : m_d) centroid_d += m;
+  centroid_d /= static_cast<double>(m_d.size());
+  const auto ratio = geometry::depthRatio(H, motion->cRd, motion->n_d, centroid_d, geometry::transferPoint(H, centroid_d));
+  row += "," + (ratio ? fixed(*ratio) : std::string());
+  return row;
+}
+
+void drawOverlay(const cv::Mat& grey, const tracking::Tracker& tracker, int frame, cv::Mat& bgr) {
+  cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+  const int h = tracker.options().window / 2;
+  for (const auto& f : tracker.features()) {
+    const cv::Point2d p(f.position_px.x(), f.position_px.y());
+    const cv::Point2d d(f.first_px.x(), f.first_px.y());
+    if (f.tracked()) {
+      cv::drawMarker(bgr, d, {255, 128, 0}, cv::MARKER_CROSS, 8, 1);
+      cv::line(bgr, d, p, {255, 128, 0}, 1);
+      cv::rectangle(bgr, p - cv::Point2d(h, h), p + cv::Point2d(h, h), {0, 200, 0}, 1);
+    } else {
+      cv::drawMarker(bgr, p, {0, 0, 255}, cv::MARKER_TILTED_CROSS, 10, 2);
+    }
+  }
+  cv::putText(bgr, fmt::format("frame {}  tracked {}", frame, tracker.summary().n_tracked), {8, 20},
+              cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 255, 255}, 1);
+}
+
+void trackCommand(const TrackArgs& a) {
+  if (a.x84 != "on" && a.x84 != "off") throw InputError("command line", "--x84", a.x84, "on or off");
+  const tracking::TrackerOptions options{.max_features = a.features,
+                                         .window = a.window,
+                                         .levels = a.levels,
+                                         .x84 = a.x84 == "on",
+                                         .photometric_normalisation = a.photometric};
+  if (const auto problem = options.validate()) throw InputError("command line", "tracker options", "", *problem);
+  const camera::Intrinsics K = loadCamera(a.camera_file);
+  FrameSource source{fs::path(a.input)};
+  const fs::path out = a.out;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw InputError("command line", "--out", a.out, "a folder that can be created (" + ec.message() + ")");
+
+  auto first = source.next();
+  if (!first) throw InputError(a.input, "INPUT", a.input, "at least one readable frame" + (source.end().empty() ? "" : " (" + source.end() + ")"));
+  tracking::Tracker tracker(options);
+  if (tracker.start(*first).n_tracked == 0) {
+    throw InputError(a.input, "first frame", fmt::format("{}x{}", first->cols, first->rows),
+                     "an image with texture to track (no feature passed the Shi-Tomasi test)");
+  }
+  if (first->cols != K.width || first->rows != K.height) {
+    spdlog::warn("seahold track: frames are {}x{} but the camera is calibrated for {}x{}", first->cols, first->rows,
+                 K.width, K.height);
+  }
+  spdlog::info("seahold track: {} features selected in {}; writing {}", tracker.summary().n_tracked, source.frameName(0),
+               out.string());
+
+  io::AtomicFile tracks(out / "tracks.csv");
+  io::AtomicFile motion(out / "motion.csv");
+  tracks.write("frame,id,u,v,status,reason\n");
+  motion.write(
+      "frame,n_tracked,h11,h12,h13,h21,h22,h23,h31,h32,h33,roll_deg,pitch_deg,yaw_deg,t_over_d_x,t_over_d_y,"
+      "t_over_d_z,n_x,n_y,n_z,z_over_zstar\n");
+  const fs::path video_tmp = out / "overlay.tmp.mp4";
+  cv::VideoWriter video(video_tmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), source.fps(), first->size(), true);
+  if (!video.isOpened()) spdlog::warn("seahold track: cannot open an mp4v video writer; no overlay.mp4");
+
+  Rng rng = Rng::stream(0, "track-homography");
+  Vec3 prior_n_d = Vec3::UnitZ();
+  cv::Mat bgr;
+  std::string end;
+  int frame = 0;
+  auto record = [&](const cv::Mat& grey) {
+    std::string rows;
+    for (const auto& f : tracker.features()) {
+      rows += fmt::format("{},{},{:.4f},{:.4f},{},{}\n", frame, f.id, f.position_px.x(), f.position_px.y(),
+                          tracking::toString(f.status), tracking::toString(f.reason));
+    }
+    tracks.write(rows);
+    motion.write(fmt::format("{},{},{}\n", frame, tracker.summary().n_tracked, motionFields(tracker, K, rng, prior_n_d)));
+    if (video.isOpened()) {
+      drawOverlay(grey, tracker, frame, bgr);
+      video.write(bgr);
+    }
+  };
+  record(*first);
+  while (true) {
+    if (stopRequested()) {
+      end = "interrupted";
+      break;
+    }
+    auto next = source.next();
+    if (!next) {
+      end = source.end();
+      break;
+    }
+    ++frame;
+    if (next->size() != tracker.imageSize()) {
+      end = fmt::format("{} is {}x{}, the first frame was {}x{}: the sequence stops there", source.frameName(frame),
+                        next->cols, next->rows, tracker.imageSize().width, tracker.imageSize().height);
+      break;
+    }
+    tracker.track(*next);
+    record(*next);
+    if (tracker.summary().n_tracked == 0) {
+      end = fmt::format("every feature was lost by frame {}", frame);
+      break;
+    }
+  }
+  tracks.commit();
+  motion.commit();
+  if (video.isOpened()) {
+    video.release();
+    fs::rename(video_tmp, out / "overlay.mp4", ec);
+    if (ec) spdlog::warn("seahold track: cannot rename {}: {}", video_tmp.string(), ec.message());
+  }
+  if (!end.empty()) spdlog::warn("seahold track: stopped: {}", end);
+  int lost[5] = {0, 0, 0, 0, 0};
+  for (const auto& f : tracker.features()) ++lost[static_cast<int>(f.reason)];
+  spdlog::info("seahold track: {} frames; {} of {} features tracked to the end; lost: left_image {}, diverged {}, "
+               "low_texture {}, x84_outlier {}",
+               frame + 1, lost[0], tracker.features().size(), lost[1], lost[2], lost[3], lost[4]);
+}
+
+}  // namespace
+
+void registerTrackCommand(CLI::App& app) {
+  auto args = std::make_shared<TrackArgs>();
+  CLI::App* cmd = app.add_subcommand("track", "track features and estimate the homography on a video or a folder of images");
+  cmd->add_option("INPUT", args->input, "video file or folder of images")->required();
+  cmd->add_option("--out", args->out, "output folder (tracks.csv, motion.csv, overlay.mp4)")->required();
+  cmd->add_option("--features", args->features, "number of features to select (R4.1)")->capture_default_str();
+  cmd->add_option("--window", args->window, "odd window size, 7 to 25 (R4.4)")->capture_default_str();
+  cmd->add_option("--levels", args->levels, "pyramid levels, 1 = single resolution (R4.5)")->capture_default_str();
+  cmd->add_option("--x84", args->x84, "affine consistency monitor with X84: on|off (R4.3)")->capture_default_str();
+  cmd->add_option("--camera", args->camera_file, "camera YAML: alpha_x, alpha_y, skew, x0, y0, width, height (default table 5.1)");
+  cmd->add_flag("--photometric", args->photometric, "photometric normalisation per window (R4.6)");
+  cmd->callback([args] { trackCommand(*args); });
+}
+
+}  // namespace seahold::app

@@ -1,0 +1,42 @@
+# Every scenario key seahold knows, with its default value. A scenario file or a preset gives
+# only the keys it changes; `seahold run` merges: these defaults <- the named preset chain <-
+# the file <- --set key=value. A key that is not listed here is refused.
+name: default
+description: "ANGUS 003, 2 1/2 D servoing on five ideal points, current (-0.2, -0.1, -0.1) m/s"
+preset: null                 # the preset this scenario builds on (a name from data/scenarios)
+vehicle: angus003            # a name from data/vehicles or a path to a vehicle file
+camera: table5.1             # a name from data/cameras or a path to a camera file
+image:
+  bounded: false             # false: infinite image plane (the thesis's ch. 6 simulations)
+  margin_px: 0               # a point this close to the border counts as out of view
+target:
+  # Target points in the desired camera frame (= body frame at the start, A3), metres.
+  points: [[0.25, 0.25, 3.0], [0.25, -0.25, 3.0], [-0.25, -0.25, 3.0], [-0.25, 0.25, 3.0], [0.5, 0.1, 3.0]]
+  slope_deg: 0.0             # (6.30): points rotated about the camera Y axis by this angle
+  slope_centre_z: 3.0        # ... after being put in Z = 0, then moved to Z = slope_centre_z
+current: [-0.2, -0.1, -0.1]  # sea current in the Earth frame (X_c, Y_c, Z_c), m/s (2.28)
+initial:
+  eta: [0, 0, 0, 0, 0, 0]    # x y z (m), roll pitch yaw (deg)
+  nu: [0, 0, 0, 0, 0, 0]     # u v w (m/s), p q r (deg/s)
+control:
+  scheme: 2.5d               # 2.5d | 2.5d-tilt-compensated | 2.5d-full
+  Ts: 0.2                    # control period, s (R5.6)
+  delay: 1                   # periods from image to command (A13)
+  lambda: 1.0                # (6.26), A2
+  Kp: [6.0, 4.0, 1.2, 0.0, 0.0, 0.5]
+  Kd: [6.0, 6.0, 1.2, 0.0, 0.0, 3.0]
+  Ki: [0.1, 0.2, 0.02, 0.0, 0.0, 0.01]
+  dstar: 3.0                 # the law's estimate of the desired plane distance d*, m
+  controlled_point: 0        # index of the target point used in the task (6.14)
+  saturation: true           # thruster saturation to [-1, 1] (A1)
+  integral_limit: null       # optional clamp on |integral of e| per component (anti-windup)
+  estimator: dlt             # dlt | ransac (R3.6)
+noise:
+  sigma_pix: 0.0             # tracking noise of (6.31), pixels: sigma_m = sigma_pix * d* / 800
+  per_point: false           # false: one draw per period shared by all points, as (6.31) prints
+  quantise_px: false         # round image points to whole pixels (A6)
+duration: 600.0              # simulated seconds
+integration_step: 0.01       # RK4 step, s
+hold_radius: 2.0             # beyond this distance from the start the vehicle is lost (A4), m
+settle_window: 100.0         # the final window over which "held" is judged (A4), s
+seed: 1

@@ -1,0 +1,226 @@
+#include "seahold/experiments/ch6.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "seahold/io/atomic_file.hpp"
+#include "seahold/io/scenario.hpp"
+#include "seahold/io/vehicle_file.hpp"
+#include "seahold/experiments/sweep.hpp"
+#include "seahold/sim/run.hpp"
+#include "seahold/vehicle/capacity.hpp"
+
+namespace seahold::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunRecord {
+  sim::Outcome outcome;
+  sim::Trajectory traj;
+};
+
+RunRecord runPreset(const std::string& preset, const std::vector<std::string>& sets, const fs::path& folder,
+                    const Ch6Options& opt) {
+  io::ScenarioRequest req{.preset = preset, .sets = sets};
+  if (opt.quick) req.sets.push_back("duration=200");
+  const io::Scenario sc = io::loadScenario(req);
+  RunRecord r;
+  sim::RunOptions ro{.stop = opt.stop, .trajectory_out = &r.traj};
+  if (!folder.empty()) {
+    fs::create_directories(folder);
+    ro.out_dir = folder;
+  }
+  r.outcome = sim::runScenario(sc, ro);
+  return r;
+}
+
+/// Time after which axis k stays within band of its mean over the final window.
+std::optional<double> axisSettling(const sim::Trajectory& tr, int k, double window, double band = 0.01) {
+  if (tr.t.empty()) return std::nullopt;
+  double mean = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < tr.t.size(); ++i)
+    if (tr.t[i] >= tr.t.back() - window) mean += tr.position[i][k], ++n;
+  mean /= n;
+  for (std::size_t i = tr.t.size(); i-- > 0;)
+    if (std::abs(tr.position[i][k] - mean) > band) return i + 1 < tr.t.size() ? std::optional(tr.t[i + 1]) : std::nullopt;
+  return tr.t.front();
+}
+
+std::string seconds(const std::optional<double>& s) { return s ? fmt::format("{:.0f} s", *s) : "never"; }
+std::string mm(double m) { return fmt::format("{:+.1f} mm", m * 1e3); }
+
+/// Mean and s.d. of each axis error and of the heading, from sample `from` on (T10).
+struct Deviation {
+  Vec3 mean = Vec3::Zero(), sd = Vec3::Zero();
+  double mean_radius = 0, max_radius = 0, yaw_mean_deg = 0, yaw_sd_deg = 0;
+};
+Deviation deviation(const sim::Trajectory& tr, std::size_t from) {
+  Deviation d;
+  const std::size_t n = tr.t.size() > from ? tr.t.size() - from : 0;
+  if (n == 0) return d;
+  for (std::size_t i = from; i < tr.t.size(); ++i) {
+    d.mean += tr.position[i] / double(n);
+    d.yaw_mean_deg += tr.attitude[i].z() * 180 / M_PI / double(n);
+    const double r = tr.position[i].norm();
+    d.mean_radius += r / double(n);
+    d.max_radius = std::max(d.max_radius, r);
+  }
+  for (std::size_t i = from; i < tr.t.size(); ++i) {
+    d.sd += (tr.position[i] - d.mean).cwiseAbs2() / double(n);
+    d.yaw_sd_deg += std::pow(tr.attitude[i].z() * 180 / M_PI - d.yaw_mean_deg, 2) / double(n);
+  }
+  d.sd = d.sd.cwiseSqrt();
+  d.yaw_sd_deg = std::sqrt(d.yaw_sd_deg);
+  return d;
+}
+
+}  // namespace
+
+Ch6Report reproduceCh6(const Ch6Options& opt) {
+  const fs::path runs = opt.out_dir / "runs";
+  std::string md = "## Chapter 6: 2 1/2 D station keeping of the 6-d.o.f. ANGUS model\n\n";
+  md += "Command: `seahold reproduce ch6 --out docs` (figures by `scripts/plot_ch6.py`). Ideal points, "
+        "T_s = 0.2 s, one period of delay, RK4 at 10 ms; the outcome rules are those of SPEC A4.\n\n";
+  std::string brief;
+
+  // (a) the 176-run sweep, then the capacity limits.
+  SweepSpec sweep;
+  sweep.base.preset = "ch6-run1";
+  if (opt.quick) sweep.base.sets.push_back("duration=200");
+  sweep.axes = {parseGridAxis(opt.quick ? "current.0=0:-1.0:-0.5" : "current.0=0:-1.0:-0.1"),
+                parseGridAxis(opt.quick ? "current.1=0:-0.3:-0.3" : "current.1=0:-0.3:-0.1"),
+                parseGridAxis(opt.quick ? "current.2=0:-0.3:-0.3" : "current.2=0:-0.3:-0.1")};
+  sweep.jobs = opt.jobs;
+  sweep.stop = opt.stop;
+  fs::create_directories(opt.out_dir / "sweep-ch6");
+  const SweepResult swept = runSweep(sweep, opt.out_dir / "sweep-ch6");
+  int held = 0, on_station = 0;
+  double worst_settle = 0, worst_residual = 0;
+  std::string failures;
+  for (const auto& r : swept.runs) {
+    if (!r.finished) continue;
+    if (r.outcome.status == sim::Status::Held) ++held;
+    else failures += fmt::format(" ({:.1f}, {:.1f}, {:.1f}): {};", r.values[0], r.values[1], r.values[2],
+                                 r.outcome.stop_reason);
+    if (r.outcome.on_station) ++on_station;
+    if (r.outcome.settling_time_s) worst_settle = std::max(worst_settle, *r.outcome.settling_time_s);
+    worst_residual = std::max(worst_residual, r.outcome.final_position_error_m.norm());
+  }
+  const auto model = io::loadVehicleFile(io::loadScenario({.preset = "ch6-run1"}).vehicle_file);
+  const vehicle::CurrentCapacity cap = vehicle::currentCapacity(*model);
+  SweepSpec beyond = sweep;
+  beyond.axes = {parseGridAxis("current.0=-1.0,-1.1,-1.2,-1.3")};
+  const SweepResult bx = runSweep(beyond, {});
+  beyond.axes = {parseGridAxis("current.1=-0.3,-0.4,-0.5")};
+  beyond.base.sets.push_back("current.0=0");
+  const SweepResult by = runSweep(beyond, {});
+  beyond.axes = {parseGridAxis("current.2=-0.3,-0.4,-0.5")};
+  beyond.base.sets.push_back("current.1=0");
+  const SweepResult bz = runSweep(beyond, {});
+  auto firstFailure = [](const SweepResult& s) {
+    for (const auto& r : s.runs)
+      if (r.finished && r.outcome.status != sim::Status::Held) return fmt::format("{:.1f}", r.values[0]);
+    return std::string("none tried failed");
+  };
+
+  md += "### T6: the current sweep (R6.3 a)\n\n";
+  md += fmt::format("{} runs over X_c = 0..-1.0, Y_c = 0..-0.3, Z_c = 0..-0.3 m/s (`sweep-ch6/results.csv`, "
+                    "{:.1f} s wall with -j {}).\n\n",
+                    swept.runs.size(), 0.0, opt.jobs);
+  md += "| | thesis | seahold |\n|---|---|---|\n";
+  md += fmt::format("| runs held | all 176 return and stay | {} of {} held, {} within 1 cm of the start |\n", held,
+                    swept.runs.size(), on_station);
+  md += fmt::format("| slowest settling (to 1 cm of final) | up to ~150 s | {:.0f} s |\n", worst_settle);
+  md += fmt::format("| largest residual offset | millimetres | {:.1f} mm (A9) |\n", worst_residual * 1e3);
+  md += fmt::format("| first failing X_c (Y_c = Z_c = 0) | below -1 m/s | {} m/s (static capacity {:.2f} m/s) |\n",
+                    firstFailure(bx), cap.negative[0].speed);
+  md += fmt::format("| first failing Y_c | below -0.3 m/s | {} m/s (static capacity {:.2f} m/s) |\n", firstFailure(by),
+                    cap.negative[1].speed);
+  md += fmt::format("| first failing Z_c | below -0.3 m/s | {} m/s (static capacity {:.2f} m/s) |\n\n",
+                    firstFailure(bz), cap.negative[2].speed);
+  if (!failures.empty()) md += "Runs not held:" + failures + "\n\n";
+  brief += fmt::format("ch6 sweep: {}/{} held, {} on station\n", held, swept.runs.size(), on_station);
+
+  // (b) runs 1-3, thesis scheme and tilt-compensated variant.
+  md += "### T7: runs 1-3 (R6.3 b)\n\n";
+  md += "Residuals are the mean over the last 100 s, minus the start; tilt is the equilibrium roll/pitch.\n\n";
+  md += "| run | current (m/s) | scheme | status | settling | residual x, y, z | roll, pitch | d* tan(tilt) x, y |\n";
+  md += "|---|---|---|---|---|---|---|---|\n";
+  const char* currents[] = {"(-0.2, -0.1, -0.1)", "(-0.6, -0.2, -0.2)", "(-0.9, -0.3, -0.3)"};
+  for (int run = 1; run <= 3; ++run) {
+    for (const std::string scheme : {"2.5d", "2.5d-tilt-compensated"}) {
+      const std::string name = fmt::format("ch6-run{}", run);
+      const std::string folder = scheme == "2.5d" ? name : name + "-tilt-compensated";
+      const RunRecord r = runPreset(name, {"control.scheme=" + scheme}, runs / folder, opt);
+      const auto& o = r.outcome;
+      const double roll = o.final_orientation_error_deg.x() * M_PI / 180, pitch = o.final_orientation_error_deg.y() * M_PI / 180;
+      md += fmt::format("| {} | {} | {} | {} | {} | {}, {}, {} | {:+.2f}, {:+.2f} deg | {}, {} |\n", run,
+                        currents[run - 1], scheme, sim::toString(o.status), seconds(o.settling_time_s),
+                        mm(o.final_position_error_m.x()), mm(o.final_position_error_m.y()),
+                        mm(o.final_position_error_m.z()), o.final_orientation_error_deg.x(),
+                        o.final_orientation_error_deg.y(), mm(-3.0 * std::tan(pitch)), mm(3.0 * std::tan(roll)));
+      brief += fmt::format("run {} {}: {}\n", run, scheme, sim::toString(o.status));
+    }
+  }
+  md += "\nThesis: settling about 50 s (run 1) to 150 s (run 3); run 2 residual 0.8 mm X, -2.5 mm Y, -0.05 deg "
+        "roll, -0.02 deg pitch. With the printed model the vehicle tilts by degrees under the current (A9), the "
+        "integral action zeroes the controlled point's image error, and the station offset follows d* tan(tilt) "
+        "(last column; the sign of x follows pitch, of y minus roll). The tilt-compensated task removes it.\n\n";
+
+  // (c) slow PID.
+  const RunRecord fast = runPreset("ch6-run1", {}, {}, opt);
+  const RunRecord slow = runPreset("ch6-slow-pid", {}, runs / "ch6-slow-pid", opt);
+  const RunRecord bounded = runPreset("ch6-slow-pid-bounded", {}, runs / "ch6-slow-pid-bounded", opt);
+  md += "### T8: slow PID (R6.3 c)\n\n| | thesis | seahold |\n|---|---|---|\n";
+  md += fmt::format("| settling of X, fast PID | 75 s | {} |\n", seconds(axisSettling(fast.traj, 0, 100)));
+  md += fmt::format("| settling of X, slow PID | 160 s | {} |\n", seconds(axisSettling(slow.traj, 0, 100)));
+  md += fmt::format("| largest excursion fast / slow | - | {:.3f} / {:.3f} m |\n", fast.outcome.max_excursion_m,
+                    slow.outcome.max_excursion_m);
+  md += fmt::format("| slow PID on a 512 x 512 image | two features leave the view | {}: {} |\n\n",
+                    sim::toString(bounded.outcome.status), bounded.outcome.stop_reason);
+
+  // (d) target slope, exact points then with image quantisation (A6).
+  md += "### T9: target orientation (R6.3 d)\n\n";
+  md += "| slope | exact points: status, residual x, y, z | points rounded to whole pixels: status, residual x, y, z |\n|---|---|---|\n";
+  for (int slope : {30, 45, 60, 75, 80, 85}) {
+    std::vector<std::string> sets{fmt::format("target.slope_deg={}", slope)};
+    const RunRecord exact = runPreset("ch6-run1", sets, slope <= 80 ? runs / fmt::format("ch6-slope-{}", slope) : fs::path(), opt);
+    sets.push_back("noise.quantise_px=true");
+    const RunRecord quant = runPreset("ch6-run1", sets, {}, opt);
+    auto cell = [](const sim::Outcome& o) {
+      if (o.status == sim::Status::Held)
+        return fmt::format("held, {}, {}, {}", mm(o.final_position_error_m.x()), mm(o.final_position_error_m.y()),
+                           mm(o.final_position_error_m.z()));
+      return fmt::format("{} ({})", sim::toString(o.status), o.stop_reason);
+    };
+    md += fmt::format("| {} deg | {} | {} |\n", slope, cell(exact.outcome), cell(quant.outcome));
+  }
+  md += "\nThesis: converges up to 75 deg (2 mm Z error), 6.5 cm X / 4.5 cm Y / 40 cm Z errors at 80 deg, unstable "
+        "beyond. A6: with exact points the homography is exact in double precision, so the slope only changes the "
+        "conditioning; rounding the image points to whole pixels (a tracker's quantisation) shows where it matters.\n\n";
+
+  // (e) tracking noise.
+  md += "### T10: tracking noise (R6.3 e)\n\n";
+  md += "Current (-0.6, -0.2, -0.2) m/s, 5000 periods, statistics from period 500 on.\n\n";
+  md += "| sigma (px) | status | mean x, y, z (mm) | s.d. x, y, z (mm) | mean / max distance (m) | heading mean +- s.d. (deg) |\n";
+  md += "|---|---|---|---|---|---|\n";
+  for (int px = 0; px <= 8; ++px) {
+    const RunRecord r = runPreset("ch6-noise-5px", {fmt::format("noise.sigma_pix={}", px)},
+                                  px == 5 ? runs / "ch6-noise-5px" : fs::path(), opt);
+    const Deviation d = deviation(r.traj, 500);
+    md += fmt::format("| {} | {} | {:+.1f}, {:+.1f}, {:+.1f} | {:.1f}, {:.1f}, {:.1f} | {:.3f} / {:.3f} | {:+.2f} +- {:.2f} |\n",
+                      px, sim::toString(r.outcome.status), d.mean.x() * 1e3, d.mean.y() * 1e3, d.mean.z() * 1e3,
+                      d.sd.x() * 1e3, d.sd.y() * 1e3, d.sd.z() * 1e3, d.mean_radius, d.max_radius, d.yaw_mean_deg,
+                      d.yaw_sd_deg);
+  }
+  md += "\nThesis: within a 50 cm radius at 5 px, heading within +-1 deg.\n\n";
+
+  io::writeFileAtomically(opt.out_dir / "reproduction-ch6.md", md);
+  return {md, brief};
+}
+
+}  // namespace seahold::experiments

@@ -1,0 +1,155 @@
+#include "seahold/experiments/sweep.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "seahold/core/error.hpp"
+#include "seahold/io/atomic_file.hpp"
+#include "seahold/io/csv_writer.hpp"
+#include "seahold/sim/run.hpp"
+
+namespace seahold::experiments {
+
+namespace {
+
+double parseNumber(const std::string& text, const std::string& axis) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v)) throw InputError("--grid", axis, text, "a finite number");
+  return v;
+}
+
+std::vector<std::string> splitOn(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::stringstream ss(s);
+  for (std::string p; std::getline(ss, p, sep);) parts.push_back(p);
+  return parts;
+}
+
+constexpr std::size_t kMaxValues = 100000;
+
+}  // namespace
+
+GridAxis parseGridAxis(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--grid", text, text, "key=start:stop:step or key=v1,v2,...");
+  GridAxis axis{text.substr(0, eq), {}};
+  const std::string spec = text.substr(eq + 1);
+  if (spec.find(':') != std::string::npos) {
+    const auto parts = splitOn(spec, ':');
+    if (parts.size() != 3) throw InputError("--grid", axis.key, spec, "start:stop:step");
+    const double a = parseNumber(parts[0], axis.key), b = parseNumber(parts[1], axis.key),
+                 step = parseNumber(parts[2], axis.key);
+    if (step == 0 || (b - a) * step < 0)
+      throw InputError("--grid", axis.key, spec, "a non-zero step that goes from start towards stop");
+    const double count = std::floor((b - a) / step + 1e-3) + 1;
+    if (count > kMaxValues) throw InputError("--grid", axis.key, spec, "at most 100000 values per axis");
+    for (int i = 0; i < static_cast<int>(count); ++i) axis.values.push_back(a + i * step);
+  } else {
+    for (const auto& p : splitOn(spec, ',')) axis.values.push_back(parseNumber(p, axis.key));
+  }
+  if (axis.values.empty()) throw InputError("--grid", axis.key, spec, "at least one value");
+  return axis;
+}
+
+std::vector<std::vector<double>> gridPoints(const std::vector<GridAxis>& axes) {
+  std::vector<std::vector<double>> points{{}};
+  for (const auto& axis : axes) {
+    std::vector<std::vector<double>> next;
+    for (const auto& p : points)
+      for (double v : axis.values) {
+        auto q = p;
+        q.push_back(v);
+        next.push_back(std::move(q));
+      }
+    points = std::move(next);
+  }
+  return points;
+}
+
+SweepResult runSweep(const SweepSpec& spec, const std::filesystem::path& out_dir) {
+  const auto points = gridPoints(spec.axes);
+  std::vector<io::Scenario> scenarios;
+  scenarios.reserve(points.size());
+  for (const auto& p : points) {
+    io::ScenarioRequest req = spec.base;
+    for (std::size_t k = 0; k < p.size(); ++k) req.sets.push_back(spec.axes[k].key + "=" + io::formatNumber(p[k]));
+    scenarios.push_back(io::loadScenario(req));
+  }
+
+  SweepResult result;
+  result.runs.resize(points.size());
+  const auto t0 = std::chrono::steady_clock::now();
+  tbb::task_arena arena(spec.jobs);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
+      if (spec.stop && spec.stop->load()) return;
+      sim::RunOptions opt;
+      opt.stop = spec.stop;
+      result.runs[i].values = points[i];
+      result.runs[i].outcome = sim::runScenario(scenarios[i], opt);
+      result.runs[i].finished = result.runs[i].outcome.status != sim::Status::Interrupted;
+    });
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::map<std::string, int> counts;
+  int finished = 0;
+  for (const auto& r : result.runs)
+    if (r.finished) ++finished, ++counts[sim::toString(r.outcome.status)];
+
+  if (!out_dir.empty()) {
+    std::vector<std::string> cols;
+    for (const auto& a : spec.axes) cols.push_back(a.key);
+    for (const char* c : {"status", "on_station", "settling_time_s", "final_x_m", "final_y_m", "final_z_m",
+                          "final_roll_deg", "final_pitch_deg", "final_yaw_deg", "max_excursion_m", "limit_cycle_m",
+                          "drift_mps", "min_features", "sim_time_s", "stop_reason"})
+      cols.push_back(c);
+    io::CsvWriter csv(out_dir / "results.csv", cols);
+    for (const auto& r : result.runs) {
+      if (!r.finished) continue;
+      const auto& o = r.outcome;
+      std::vector<std::string> cells;
+      for (double v : r.values) cells.push_back(io::formatNumber(v));
+      cells.push_back(sim::toString(o.status));
+      cells.push_back(o.on_station ? "true" : "false");
+      cells.push_back(o.settling_time_s ? io::formatNumber(*o.settling_time_s) : "");
+      for (int k = 0; k < 3; ++k) cells.push_back(io::formatNumber(o.final_position_error_m[k]));
+      for (int k = 0; k < 3; ++k) cells.push_back(io::formatNumber(o.final_orientation_error_deg[k]));
+      for (double v : {o.max_excursion_m, o.limit_cycle_m, o.drift_mps}) cells.push_back(io::formatNumber(v));
+      cells.push_back(std::to_string(o.min_features));
+      cells.push_back(io::formatNumber(o.sim_time_s));
+      cells.push_back("\"" + o.stop_reason + "\"");
+      csv.rowText(cells);
+    }
+    csv.close();
+    nlohmann::json j;
+    j["runs"] = points.size();
+    j["finished"] = finished;
+    j["interrupted"] = spec.stop && spec.stop->load();
+    j["wall_time_s"] = wall;
+    j["jobs"] = spec.jobs;
+    for (const auto& [status, n] : counts) j["status_counts"][status] = n;
+    io::writeFileAtomically(out_dir / "summary.json", j.dump(2) + "\n");
+  }
+  result.brief = fmt::format("sweep: {} of {} runs finished in {:.2f} s with -j {}", finished, points.size(), wall,
+                             spec.jobs);
+  for (const auto& [status, n] : counts) result.brief += fmt::format("\n  {:>10}: {}", status, n);
+  return result;
+}
+
+}  // namespace seahold::experiments

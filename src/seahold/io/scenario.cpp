@@ -1,0 +1,273 @@
+#include "seahold/io/scenario.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "seahold/core/error.hpp"
+#include "seahold/core/rotation.hpp"
+#include "seahold/io/data_paths.hpp"
+#include "seahold/io/yaml_tree.hpp"
+
+namespace seahold::io {
+
+namespace fs = std::filesystem;
+
+std::string toString(Scheme s) {
+  switch (s) {
+    case Scheme::TwoHalfD: return "2.5d";
+    case Scheme::TwoHalfDTiltCompensated: return "2.5d-tilt-compensated";
+    case Scheme::TwoHalfDFull: return "2.5d-full";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr int kMaxPresetDepth = 16;
+
+/// Typed access to the merged tree; errors name the file the key came from.
+class Reader {
+ public:
+  explicit Reader(const LayeredYaml& tree) : tree_(tree) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& expected) const {
+    throw InputError(tree_.originOf(key), key, value, expected);
+  }
+  YAML::Node node(const std::string& key) const {
+    YAML::Node n = lookup(tree_.root, key);
+    if (!n.IsDefined()) fail(key, "(missing)", "a value");
+    return n;
+  }
+  std::string scalarText(const YAML::Node& n) const { return n.IsScalar() ? n.Scalar() : "(not a scalar)"; }
+
+  double number(const std::string& key) const { return numberOf(node(key), key); }
+  double numberOf(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(key, "(not a scalar)", "a number");
+    double v = 0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, n.Scalar(), "a number");
+    }
+    if (!std::isfinite(v)) fail(key, n.Scalar(), "a finite number");
+    return v;
+  }
+  double positive(const std::string& key) const {
+    const double v = number(key);
+    if (!(v > 0)) fail(key, node(key).Scalar(), "a positive number");
+    return v;
+  }
+  double nonNegative(const std::string& key) const {
+    const double v = number(key);
+    if (v < 0) fail(key, node(key).Scalar(), "a number >= 0");
+    return v;
+  }
+  long integer(const std::string& key, long lo, long hi) const {
+    const YAML::Node n = node(key);
+    const double v = number(key);
+    if (v != std::floor(v) || v < lo || v > hi)
+      fail(key, n.Scalar(), "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return static_cast<long>(v);
+  }
+  bool boolean(const std::string& key) const {
+    const YAML::Node n = node(key);
+    try {
+      if (n.IsScalar()) return n.as<bool>();
+    } catch (const YAML::Exception&) {
+    }
+    fail(key, scalarText(n), "true or false");
+  }
+  std::string text(const std::string& key) const {
+    const YAML::Node n = node(key);
+    if (!n.IsScalar()) fail(key, "(not a scalar)", "a text value");
+    return n.Scalar();
+  }
+  std::vector<double> numbers(const std::string& key, std::size_t size) const {
+    const YAML::Node n = node(key);
+    if (!n.IsSequence() || (size && n.size() != size))
+      fail(key, scalarText(n), "a list of " + std::to_string(size) + " numbers");
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(numberOf(n[i], key + "." + std::to_string(i)));
+    return out;
+  }
+  Vec3 vec3(const std::string& key) const {
+    const auto v = numbers(key, 3);
+    return {v[0], v[1], v[2]};
+  }
+  Vec6 vec6(const std::string& key) const {
+    const auto v = numbers(key, 6);
+    return Eigen::Map<const Vec6>(v.data());
+  }
+  std::string originOf(const std::string& key) const { return tree_.originOf(key); }
+
+ private:
+  const LayeredYaml& tree_;
+};
+
+YAML::Node schema() { return loadYamlFile(dataDir() / "scenarios" / "defaults.yaml"); }
+
+fs::path presetFile(const std::string& name, const std::string& from) {
+  const fs::path p = dataDir() / "scenarios" / (name + ".yaml");
+  if (name == "defaults" || !fs::is_regular_file(p)) {
+    std::string known;
+    for (const auto& [n, d] : listPresets()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(from, "preset", name, "one of the presets [" + known + "]");
+  }
+  return p;
+}
+
+/// Applies a file and, first, the chain of presets it names.
+void applyWithPresets(LayeredYaml& tree, const fs::path& file, const YAML::Node& schemaTree, int depth) {
+  if (depth > kMaxPresetDepth)
+    throw InputError(file.string(), "preset", "", "a preset chain shorter than 16 (is there a cycle?)");
+  const YAML::Node layer = loadYamlFile(file);
+  checkAgainstSchema(layer, schemaTree, file.string());
+  if (const YAML::Node p = layer["preset"]; p.IsDefined() && !p.IsNull()) {
+    if (!p.IsScalar()) throw InputError(file.string(), "preset", "(not a name)", "a preset name");
+    applyWithPresets(tree, presetFile(p.Scalar(), file.string()), schemaTree, depth + 1);
+  }
+  mergeLayer(tree, layer, file.string());
+}
+
+Scheme parseScheme(const Reader& r) {
+  const std::string s = r.text("control.scheme");
+  for (Scheme c : {Scheme::TwoHalfD, Scheme::TwoHalfDTiltCompensated, Scheme::TwoHalfDFull})
+    if (toString(c) == s) return c;
+  r.fail("control.scheme", s, "one of 2.5d, 2.5d-tilt-compensated, 2.5d-full");
+}
+
+std::vector<Vec3> parsePoints(const Reader& r) {
+  const YAML::Node n = r.node("target.points");
+  if (!n.IsSequence()) r.fail("target.points", "(not a list)", "a list of [X, Y, Z] points");
+  std::vector<Vec3> pts;
+  for (std::size_t i = 0; i < n.size(); ++i) pts.push_back(r.vec3("target.points." + std::to_string(i)));
+  if (pts.size() < 4)
+    r.fail("target.points", std::to_string(pts.size()) + " points", "at least 4 points (a homography needs 4)");
+  return pts;
+}
+
+void checkGains(const Reader& r, const std::string& key, const Vec6& g) {
+  if ((g.array() < 0).any()) r.fail(key, "a negative gain", "gains >= 0 (positive diagonal matrices, (6.26))");
+}
+
+std::string emit(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << n;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace
+
+camera::Intrinsics loadCameraFile(const fs::path& file) {
+  const YAML::Node n = loadYamlFile(file);
+  YAML::Node schemaTree(YAML::NodeType::Map);
+  for (const char* k : {"alpha_x", "alpha_y", "skew", "x0", "y0", "width", "height"}) schemaTree[k] = 0;
+  checkAgainstSchema(n, schemaTree, file.string());
+  LayeredYaml tree;
+  mergeLayer(tree, n, file.string());
+  const Reader r(tree);
+  camera::Intrinsics K;
+  K.alpha_x = r.positive("alpha_x");
+  K.alpha_y = r.positive("alpha_y");
+  K.skew = r.number("skew");
+  K.x0 = r.number("x0");
+  K.y0 = r.number("y0");
+  K.width = static_cast<int>(r.integer("width", 1, 1 << 15));
+  K.height = static_cast<int>(r.integer("height", 1, 1 << 15));
+  if (auto why = K.validate()) throw InputError(file.string(), "", "", *why);
+  return K;
+}
+
+std::vector<std::pair<std::string, std::string>> listPresets() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& name : listDataFiles("scenarios")) {
+    if (name == "defaults") continue;
+    std::string description;
+    try {
+      const YAML::Node n = loadYamlFile(dataDir() / "scenarios" / (name + ".yaml"));
+      if (n["description"].IsScalar()) description = n["description"].Scalar();
+    } catch (const InputError&) {
+      description = "(unreadable preset file)";
+    }
+    out.emplace_back(name, description);
+  }
+  return out;
+}
+
+Scenario loadScenario(const ScenarioRequest& request) {
+  const YAML::Node schemaTree = schema();
+  LayeredYaml tree;
+  mergeLayer(tree, schemaTree, (dataDir() / "scenarios" / "defaults.yaml").string());
+  if (request.file) {
+    applyWithPresets(tree, *request.file, schemaTree, 0);
+  } else if (request.preset) {
+    applyWithPresets(tree, presetFile(*request.preset, "command line"), schemaTree, 0);
+  }
+  for (const auto& s : request.sets) applySet(tree, s, schemaTree);
+
+  const Reader r(tree);
+  Scenario sc;
+  sc.name = r.text("name");
+  sc.description = r.text("description");
+  const std::string ctx = request.file ? request.file->string() : "";
+  sc.vehicle_file = resolveDataFile("vehicles", r.text("vehicle"), "vehicle", r.originOf("vehicle"));
+  sc.camera_file = resolveDataFile("cameras", r.text("camera"), "camera", r.originOf("camera"));
+  sc.camera = loadCameraFile(sc.camera_file);
+  sc.image_bounded = r.boolean("image.bounded");
+  sc.image_margin_px = r.nonNegative("image.margin_px");
+
+  sc.target_points = parsePoints(r);
+  sc.slope_deg = r.number("target.slope_deg");
+  if (std::abs(sc.slope_deg) >= 90) r.fail("target.slope_deg", std::to_string(sc.slope_deg), "an angle in (-90, 90) degrees");
+  sc.slope_centre_z = r.positive("target.slope_centre_z");
+
+  sc.current_W = r.vec3("current");
+  const Vec6 eta_file = r.vec6("initial.eta");
+  sc.eta0 = eta_file;
+  sc.eta0.tail<3>() *= M_PI / 180.0;
+  sc.nu0 = r.vec6("initial.nu");
+  sc.nu0.tail<3>() *= M_PI / 180.0;
+
+  ControlConfig& c = sc.control;
+  c.scheme = parseScheme(r);
+  c.Ts = r.positive("control.Ts");
+  c.delay = static_cast<int>(r.integer("control.delay", 0, 100));
+  c.lambda = r.positive("control.lambda");
+  c.Kp = r.vec6("control.Kp");
+  c.Kd = r.vec6("control.Kd");
+  c.Ki = r.vec6("control.Ki");
+  checkGains(r, "control.Kp", c.Kp);
+  checkGains(r, "control.Kd", c.Kd);
+  checkGains(r, "control.Ki", c.Ki);
+  c.dstar = r.positive("control.dstar");
+  c.controlled_point =
+      static_cast<int>(r.integer("control.controlled_point", 0, static_cast<long>(sc.target_points.size()) - 1));
+  c.saturation = r.boolean("control.saturation");
+  if (!lookup(tree.root, "control.integral_limit").IsNull()) c.integral_limit = r.positive("control.integral_limit");
+  const std::string est = r.text("control.estimator");
+  if (est == "dlt") c.estimator = Estimator::Dlt;
+  else if (est == "ransac") c.estimator = Estimator::Ransac;
+  else r.fail("control.estimator", est, "dlt or ransac");
+
+  sc.noise.sigma_pix = r.nonNegative("noise.sigma_pix");
+  sc.noise.per_point = r.boolean("noise.per_point");
+  sc.noise.quantise_px = r.boolean("noise.quantise_px");
+
+  sc.duration = r.positive("duration");
+  sc.integration_step = r.positive("integration_step");
+  if (sc.integration_step > c.Ts) r.fail("integration_step", std::to_string(sc.integration_step), "a step no longer than control.Ts");
+  if (sc.duration / c.Ts > 1e8) r.fail("duration", std::to_string(sc.duration), "at most 1e8 control periods");
+  sc.hold_radius = r.positive("hold_radius");
+  sc.settle_window = r.positive("settle_window");
+  sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1L << 53)));
+
+  // Geometry of the target: every point in front of the camera at the start.
+  for (std::size_t i = 0; i < sc.target_points.size(); ++i)
+    if (!(sc.target_points[i].z() > 0))
+      r.fail("target.points." + std::to_string(i), "Z <= 0", "points in front of the camera (Z > 0)");
+
+  sc.resolved_yaml = emit(tree.root);
+  return sc;
+}
+
+}  // namespace seahold::io

@@ -1,0 +1,88 @@
+#pragma once
+// A scenario: everything one closed-loop run needs, resolved and validated.
+//
+// Layers, each overriding the one before (data/scenarios/defaults.yaml lists every key):
+//   defaults.yaml <- the preset chain (`preset: NAME`) <- the scenario file <- --set key=value.
+// Every value is checked at this boundary; a bad one throws InputError naming the file it came
+// from, the key, the value and what was expected.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seahold/camera/pinhole.hpp"
+#include "seahold/core/types.hpp"
+
+namespace seahold::io {
+
+/// The control scheme (`control.scheme`).
+enum class Scheme {
+  TwoHalfD,                ///< "2.5d": the thesis's reduced 2 1/2 D law (6.26)
+  TwoHalfDTiltCompensated, ///< "2.5d-tilt-compensated": A9's virtual level camera + ln det H heave
+  TwoHalfDFull,            ///< "2.5d-full": the 6-d.o.f. proportional law (6.19)-(6.21), roll/pitch dropped
+};
+std::string toString(Scheme s);
+
+enum class Estimator { Dlt, Ransac };
+
+struct ControlConfig {
+  Scheme scheme = Scheme::TwoHalfD;
+  double Ts = 0.2;
+  int delay = 1;
+  double lambda = 1.0;
+  Vec6 Kp = Vec6::Zero(), Kd = Vec6::Zero(), Ki = Vec6::Zero();
+  double dstar = 3.0;
+  int controlled_point = 0;
+  bool saturation = true;
+  std::optional<double> integral_limit;
+  Estimator estimator = Estimator::Dlt;
+};
+
+struct NoiseConfig {
+  double sigma_pix = 0.0;
+  bool per_point = false;
+  bool quantise_px = false;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::filesystem::path vehicle_file;
+  std::filesystem::path camera_file;
+  camera::Intrinsics camera;
+  bool image_bounded = false;
+  double image_margin_px = 0.0;
+  std::vector<Vec3> target_points;  ///< in the desired camera frame, m
+  double slope_deg = 0.0;
+  double slope_centre_z = 3.0;
+  Vec3 current_W = Vec3::Zero();
+  Vec6 eta0 = Vec6::Zero();  ///< radians inside (degrees in the file)
+  Vec6 nu0 = Vec6::Zero();
+  ControlConfig control;
+  NoiseConfig noise;
+  double duration = 600.0;
+  double integration_step = 0.01;
+  double hold_radius = 2.0;
+  double settle_window = 100.0;
+  std::uint64_t seed = 1;
+
+  std::string resolved_yaml;  ///< the fully merged scenario, written to the run folder
+};
+
+struct ScenarioRequest {
+  std::optional<std::filesystem::path> file;  ///< a scenario file, or
+  std::optional<std::string> preset;          ///< a preset name (used when file is absent)
+  std::vector<std::string> sets;              ///< --set key=value, applied last
+};
+
+/// Loads, merges and validates. Throws InputError.
+Scenario loadScenario(const ScenarioRequest& request);
+
+/// Built-in presets: (name, description), from data/scenarios.
+std::vector<std::pair<std::string, std::string>> listPresets();
+
+/// The camera file format (alpha_x, alpha_y, skew, x0, y0, width, height). Throws InputError.
+camera::Intrinsics loadCameraFile(const std::filesystem::path& file);
+
+}  // namespace seahold::io

@@ -1,0 +1,189 @@
+#include "seahold/io/yaml_tree.hpp"
+
+#include <sstream>
+#include <vector>
+
+#include "seahold/core/error.hpp"
+
+namespace seahold::io {
+
+namespace {
+
+std::vector<std::string> split(const std::string& dotted) {
+  std::vector<std::string> parts;
+  std::stringstream ss(dotted);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  return parts;
+}
+
+bool isIndex(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+std::string join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+const char* shapeName(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Scalar: return "a scalar";
+    case YAML::NodeType::Null: return "null";
+    default: return "nothing";
+  }
+}
+
+std::string text(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+}  // namespace
+
+std::string LayeredYaml::originOf(const std::string& key) const {
+  std::string k = key;
+  while (true) {
+    if (auto it = origin.find(k); it != origin.end()) return it->second;
+    const auto dot = k.rfind('.');
+    if (dot == std::string::npos) return "scenario";
+    k = k.substr(0, dot);
+  }
+}
+
+YAML::Node loadYamlFile(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file))
+    throw InputError(file.string(), "", "", "an existing, readable YAML file");
+  try {
+    YAML::Node n = YAML::LoadFile(file.string());
+    if (n.IsNull()) return YAML::Node(YAML::NodeType::Map);
+    if (!n.IsMap()) throw InputError(file.string(), "", shapeName(n), "a YAML map of keys at the top level");
+    return n;
+  } catch (const YAML::Exception& e) {
+    throw InputError(file.string(), "", "line " + std::to_string(e.mark.line + 1), "valid YAML (" + e.msg + ")");
+  }
+}
+
+void checkAgainstSchema(const YAML::Node& overlay, const YAML::Node& schema, const std::string& source,
+                        const std::string& prefix) {
+  if (!overlay.IsMap()) throw InputError(source, prefix, text(overlay), "a map of keys");
+  for (const auto& kv : overlay) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string path = join(prefix, key);
+    const YAML::Node expected = schema[key];
+    if (!expected.IsDefined()) {
+      std::string known;
+      for (const auto& s : schema) known += (known.empty() ? "" : ", ") + s.first.as<std::string>();
+      throw InputError(source, path, "(unknown key)", "one of the keys [" + known + "]");
+    }
+    const YAML::Node& value = kv.second;
+    if (expected.IsMap()) {
+      checkAgainstSchema(value, expected, source, path);
+    } else if (expected.IsSequence()) {
+      if (!value.IsSequence()) throw InputError(source, path, text(value), "a list like " + text(expected));
+    } else if (expected.IsScalar()) {
+      if (!value.IsScalar()) throw InputError(source, path, text(value), "a single value like " + text(expected));
+    } else if (!(value.IsScalar() || value.IsNull())) {  // null schema: an optional scalar
+      throw InputError(source, path, text(value), "a single value or null");
+    }
+  }
+}
+
+void mergeLayer(LayeredYaml& into, const YAML::Node& overlay, const std::string& source,
+                const std::string& prefix) {
+  YAML::Node target = prefix.empty() ? into.root : lookup(into.root, prefix);
+  for (const auto& kv : overlay) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string path = join(prefix, key);
+    if (kv.second.IsMap() && target[key].IsMap()) {
+      mergeLayer(into, kv.second, source, path);
+    } else {
+      target[key] = YAML::Clone(kv.second);
+      // A replaced subtree: forget origins below it.
+      for (auto it = into.origin.lower_bound(path + "."); it != into.origin.end() && it->first.rfind(path + ".", 0) == 0;)
+        it = into.origin.erase(it);
+      into.origin[path] = source;
+    }
+  }
+}
+
+void applySet(LayeredYaml& into, const std::string& expression, const YAML::Node& schema) {
+  const auto eq = expression.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set", expression, expression, "key=value, e.g. control.Ts=0.1 or current.0=-0.3");
+  const std::string key = expression.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(expression.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set", key, expression.substr(eq + 1), "a YAML value (" + e.msg + ")");
+  }
+  const auto parts = split(key);
+  // Walk the schema and the tree together; a numeric part indexes a list.
+  YAML::Node schemaNode = schema;
+  YAML::Node node = into.root;
+  std::string path;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    const bool last = i + 1 == parts.size();
+    if (isIndex(part)) {
+      if (!node.IsSequence())
+        throw InputError("--set", key, part, "an index only into a list (" + path + " is " + shapeName(node) + ")");
+      const std::size_t idx = std::stoul(part);
+      if (idx >= node.size())
+        throw InputError("--set", key, part, "an index below " + std::to_string(node.size()) + " for " + path);
+      path = join(path, part);
+      if (last) {
+        if (!value.IsScalar()) throw InputError("--set", key, text(value), "a single value for a list element");
+        node[idx] = value;
+        into.origin[path] = "--set";
+        return;
+      }
+      node.reset(node[idx]);
+      schemaNode.reset(YAML::Node());
+      continue;
+    }
+    const YAML::Node& schemaView = schemaNode;
+    const YAML::Node expected = schemaView.IsMap() ? schemaView[part] : YAML::Node();
+    if (!expected.IsDefined()) {
+      std::string known;
+      if (schemaView.IsMap())
+        for (const auto& s : schemaView) known += (known.empty() ? "" : ", ") + s.first.as<std::string>();
+      throw InputError("--set", key, part, "a known key [" + known + "]");
+    }
+    path = join(path, part);
+    if (last) {
+      YAML::Node wrapper(YAML::NodeType::Map);
+      wrapper[part] = value;
+      YAML::Node parentSchema(YAML::NodeType::Map);
+      parentSchema[part] = expected;
+      checkAgainstSchema(wrapper, parentSchema, "--set", path.substr(0, path.size() - part.size() - (path.size() > part.size() ? 1 : 0)));
+      const std::string parent = path.size() > part.size() ? path.substr(0, path.size() - part.size() - 1) : "";
+      mergeLayer(into, wrapper, "--set", parent);
+      return;
+    }
+    node.reset(node[part]);
+    schemaNode.reset(expected);
+  }
+}
+
+YAML::Node lookup(const YAML::Node& root, const std::string& dotted) {
+  YAML::Node node = root;
+  for (const auto& part : split(dotted)) {
+    if (isIndex(part) && node.IsSequence()) {
+      const std::size_t idx = std::stoul(part);
+      if (idx >= node.size()) return YAML::Node(YAML::NodeType::Undefined);
+      node.reset(node[idx]);
+    } else if (node.IsMap()) {
+      node.reset(node[part]);
+    } else {
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+  }
+  return node;
+}
+
+}  // namespace seahold::io

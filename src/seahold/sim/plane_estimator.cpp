@@ -1,0 +1,54 @@
+#include "seahold/sim/plane_estimator.hpp"
+
+#include "seahold/geometry/depth_ratio.hpp"
+#include "seahold/geometry/homography.hpp"
+#include "seahold/geometry/robust_homography.hpp"
+#include "seahold/geometry/tsai_decomposition.hpp"
+
+namespace seahold::sim {
+
+using geometry::GeometryFailure;
+
+PlaneEstimator::PlaneEstimator(PlaneEstimatorOptions options) : options_(options), prior_n_d_(options.n_star) {}
+
+geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
+                                                         std::size_t controlled, Rng& rng) {
+  PlaneEstimate out;
+  if (options_.robust) {
+    auto fit = geometry::fitHomographyRobust(m_d, m_c, rng);
+    if (!fit) return geometry::Result<PlaneEstimate>::failed(fit.failure(), fit.message());
+    if (!fit->inlier[controlled])
+      return geometry::Result<PlaneEstimate>::failed(GeometryFailure::TooFewInliers,
+                                                     "the controlled point is an outlier of the homography");
+    out.H = fit->H;
+    out.num_inliers = fit->num_inliers;
+  } else {
+    auto fit = geometry::fitHomographyDlt(m_d, m_c);
+    if (!fit) return geometry::Result<PlaneEstimate>::failed(fit.failure(), fit.message());
+    out.H = fit->H;
+    out.num_inliers = static_cast<int>(m_d.size());
+  }
+  const auto tsai = geometry::decomposeHomographyTsai(out.H);
+  if (!tsai.ok()) return geometry::Result<PlaneEstimate>::failed(tsai.failure, tsai.message);
+  const auto motion = geometry::selectMotion(tsai, m_d, prior_n_d_);
+  if (!motion)
+    return geometry::Result<PlaneEstimate>::failed(GeometryFailure::NoValidSolution,
+                                                   "no decomposition puts every point in front of both cameras");
+  const Vec2& md = m_d[controlled];
+  const Vec2& mc = m_c[controlled];
+  const auto ratio = geometry::depthRatio(out.H, motion->cRd, motion->n_d, md, mc);
+  if (!ratio)
+    return geometry::Result<PlaneEstimate>::failed(GeometryFailure::SingularMatrix,
+                                                   "the depth ratio Z/Z* of the controlled point is undefined");
+  if (tsai.normal_observable) prior_n_d_ = motion->n_d;
+  servo::TwoHalfDMeasurement& meas = out.measurement;
+  meas.cRd = motion->cRd;
+  meas.n_d = motion->n_d;
+  meas.det_H = out.H.determinant();
+  meas.m = mc;
+  meas.m_star = md;
+  meas.Z_ratio = *ratio;
+  return out;
+}
+
+}  // namespace seahold::sim

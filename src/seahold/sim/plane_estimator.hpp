@@ -1,0 +1,42 @@
+#pragma once
+// The estimator of the loop (DESIGN.md): correspondences desired <-> current (normalised
+// co-ordinates) -> homography (4.3.2, DLT or RANSAC) -> Tsai's decomposition (4.3.3) -> the
+// 2 1/2 D measurement of a controlled point: cRd, n_d, det H = d_c/d*, Z/Z* (6.6).
+// The normal chosen among Tsai's candidates is the one closest to the previous estimate (n* at
+// the start), A11.
+#include <string>
+#include <vector>
+
+#include "seahold/core/random.hpp"
+#include "seahold/core/types.hpp"
+#include "seahold/geometry/result.hpp"
+#include "seahold/servo/task_function.hpp"
+
+namespace seahold::sim {
+
+struct PlaneEstimatorOptions {
+  bool robust = false;       ///< RANSAC instead of plain DLT (R3.6)
+  Vec3 n_star = Vec3::UnitZ();  ///< prior normal at the start
+};
+
+struct PlaneEstimate {
+  servo::TwoHalfDMeasurement measurement;
+  Mat3 H = Mat3::Identity();  ///< normalised, D -> C
+  int num_inliers = 0;
+};
+
+class PlaneEstimator {
+ public:
+  explicit PlaneEstimator(PlaneEstimatorOptions options);
+  /// m_d, m_c: corresponding normalised points; controlled: index of the controlled point in
+  /// them. Fails (with the geometry module's reason) for a degenerate or too small set.
+  geometry::Result<PlaneEstimate> estimate(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
+                                           std::size_t controlled, Rng& rng);
+  void reset() { prior_n_d_ = options_.n_star; }
+
+ private:
+  PlaneEstimatorOptions options_;
+  Vec3 prior_n_d_;
+};
+
+}  // namespace seahold::sim
