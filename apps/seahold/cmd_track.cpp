@@ -310,12 +310,12 @@ void trackCommand(const TrackArgs& a) {
       end = source.end();
       break;
     }
-    ++frame;
     if (next->size() != tracker.imageSize()) {
-      end = fmt::format("{} is {}x{}, the first frame was {}x{}: the sequence stops there", source.frameName(frame),
+      end = fmt::format("{} is {}x{}, the first frame was {}x{}: the sequence stops there", source.frameName(frame + 1),
                         next->cols, next->rows, tracker.imageSize().width, tracker.imageSize().height);
       break;
     }
+    ++frame;
     tracker.track(*next);
     record(*next);
     if (tracker.summary().n_tracked == 0) {
