@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
 
 #include "seahold/core/rotation.hpp"
 
@@ -82,24 +83,26 @@ TEST(Renderer, BlobCentroidMatchesProjectedTruth) {
 
 TEST(Renderer, OneMillimetreMoveShiftsImageBySubPixelTruth) {
   const Renderer r(quietOptions());
+  const Renderer flat(quietOptions(), flatTexture(0.5f));
   const Pose wMc0 = cameraAt({0.0, 0.0, 0.0});
+  cv::Mat shading;  // the lamp's pattern moves with the camera: divide it out
+  flat.renderSignal(wMc0, shading);
   for (const Vec3& step : {Vec3(1e-3, 0, 0), Vec3(0, 1e-3, 0), Vec3(0.3e-3, -0.6e-3, 0)}) {
     const Pose wMc1 = cameraAt(step);
-    cv::Mat a, b, window;
+    cv::Mat a, b;
     r.renderSignal(wMc0, a);
     r.renderSignal(wMc1, b);
-    // Remove the lamp's shading (it moves with the camera) by high-passing both frames.
-    cv::Mat la, lb;
-    cv::GaussianBlur(a, la, {0, 0}, 12);
-    cv::GaussianBlur(b, lb, {0, 0}, 12);
-    a -= la;
-    b -= lb;
+    a /= shading;
+    b /= shading;
+    // OpenCV's ECC as the oracle: the translation d with b(x + d) = a(x) over the central region.
     const cv::Rect roi(96, 96, 320, 320);
-    cv::createHanningWindow(window, roi.size(), CV_32F);
-    const cv::Point2d shift = cv::phaseCorrelate(cv::Mat(a(roi)), cv::Mat(b(roi)), window);
+    cv::Mat warp = cv::Mat::eye(2, 3, CV_32F);
+    cv::findTransformECC(cv::Mat(a(roi)), cv::Mat(b(roi)), warp, cv::MOTION_TRANSLATION,
+                         cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-6), cv::noArray(), 5);
+    const cv::Point2d shift(warp.at<float>(0, 2), warp.at<float>(1, 2));
     const Mat3 H = r.planeHomography(wMc0, wMc1);  // a pure translation for this motion
-    EXPECT_NEAR(shift.x, H(0, 2), 0.05) << step.transpose();
-    EXPECT_NEAR(shift.y, H(1, 2), 0.05) << step.transpose();
+    EXPECT_NEAR(shift.x, H(0, 2), 0.02) << step.transpose();
+    EXPECT_NEAR(shift.y, H(1, 2), 0.02) << step.transpose();
     EXPECT_NEAR(H(0, 2), -801.6 * step.x() / 1.1, 1e-9);
   }
 }

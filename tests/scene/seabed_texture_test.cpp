@@ -33,7 +33,8 @@ TEST(SeabedTexture, TexelCentresAndPeriodicity) {
     }
   // Between texels: bilinear.
   const float a = l0.at<float>(10, 10), b = l0.at<float>(10, 11);
-  EXPECT_NEAR(tex.sampleLevel(0, 10.75 * h, 10.5 * h), 0.5f * a + 0.5f * b, 1e-4);
+  EXPECT_NEAR(tex.sampleLevel(0, 11.0 * h, 10.5 * h), 0.5f * a + 0.5f * b, 1e-5);
+  EXPECT_NEAR(tex.sampleLevel(0, 10.75 * h, 10.5 * h), 0.75f * a + 0.25f * b, 1e-5);
 }
 
 TEST(SeabedTexture, SameSeedSameTextureOtherSeedOther) {

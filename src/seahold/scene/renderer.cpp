@@ -12,6 +12,11 @@ namespace {
 
 constexpr int kGridStep = 16;          // lighting and mip level are interpolated on this grid, px
 constexpr double kMinInverseDepth = 1e-6;  // 1/Z below this (Z > 1 km): the ray misses the seabed
+// Mip level = log2(footprint / texel) + kLodBias. A bilinear texel grid holds detail up to its own
+// Nyquist rate; half an octave of bias keeps what a pixel reads below the pixel's Nyquist rate,
+// which lowers the aliasing of sub-pixel motion (and, at the ch. 5 range of 1.1 m, puts every
+// pixel on a single level).
+constexpr double kLodBias = 0.5;
 
 bool finite3(const Vec3& v) { return v.allFinite(); }
 
@@ -217,7 +222,7 @@ void Renderer::renderRows(const Pose& wMc, double t_s, std::uint64_t noise_seed,
       const double j00 = (Gi(0, 0) - s * Gi(2, 0)) * Z, j10 = (Gi(1, 0) - t * Gi(2, 0)) * Z;
       const double j01 = (Gi(0, 1) - s * Gi(2, 1)) * Z, j11 = (Gi(1, 1) - t * Gi(2, 1)) * Z;
       const double fp = std::sqrt(std::max(j00 * j00 + j10 * j10, j01 * j01 + j11 * j11));
-      node[2] = static_cast<float>(std::clamp(std::log2(fp), -1.0, static_cast<double>(top_level)));
+      node[2] = static_cast<float>(std::clamp(std::log2(fp) + kLodBias, -1.0, static_cast<double>(top_level)));
     }
 
   std::vector<Splat> splats;
