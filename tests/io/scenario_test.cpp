@@ -1,0 +1,120 @@
+#include "seahold/io/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "seahold/core/error.hpp"
+
+namespace seahold::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path writeTemp(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "seahold-scenario-test";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+/// Loads a scenario text and returns the InputError it raises.
+InputError refusal(const std::string& text, std::vector<std::string> sets = {}) {
+  const fs::path p = writeTemp("bad.yaml", text);
+  try {
+    loadScenario({.file = p, .sets = std::move(sets)});
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "scenario was accepted: " << text;
+  return InputError("", "", "", "");
+}
+
+TEST(Scenario, DefaultsAreTheThesisChapter6Setup) {
+  const Scenario sc = loadScenario({});
+  ASSERT_EQ(sc.target_points.size(), 5u);
+  EXPECT_DOUBLE_EQ(sc.target_points[4].x(), 0.5);
+  EXPECT_DOUBLE_EQ(sc.control.Ts, 0.2);
+  EXPECT_DOUBLE_EQ(sc.control.Kp[0], 6.0);
+  EXPECT_DOUBLE_EQ(sc.control.Ki[5], 0.01);
+  EXPECT_DOUBLE_EQ(sc.camera.alpha_x, 801.6);
+  EXPECT_TRUE(fs::exists(sc.vehicle_file));
+}
+
+TEST(Scenario, PresetChainAndSetOverridesApplyInOrder) {
+  const Scenario sc = loadScenario({.preset = "ch6-slow-pid-bounded", .sets = {"current.0=-0.45", "control.Ts=0.1"}});
+  EXPECT_TRUE(sc.image_bounded);               // from ch6-slow-pid-bounded
+  EXPECT_DOUBLE_EQ(sc.control.Kp[0], 0.1);     // from ch6-slow-pid
+  EXPECT_DOUBLE_EQ(sc.current_W.y(), -0.1);    // from ch6-run1
+  EXPECT_DOUBLE_EQ(sc.current_W.x(), -0.45);   // from --set, by index
+  EXPECT_DOUBLE_EQ(sc.control.Ts, 0.1);
+  const Scenario whole = loadScenario({.sets = {"current=[-0.45,-0.15,-0.05]"}});
+  EXPECT_DOUBLE_EQ(whole.current_W.z(), -0.05);
+}
+
+TEST(Scenario, FileGivesOnlyWhatItChanges) {
+  const fs::path p = writeTemp("run2-short.yaml", "preset: ch6-run2\nduration: 50\n");
+  const Scenario sc = loadScenario({.file = p});
+  EXPECT_DOUBLE_EQ(sc.current_W.x(), -0.6);
+  EXPECT_DOUBLE_EQ(sc.duration, 50.0);
+  EXPECT_NE(sc.resolved_yaml.find("duration: 50"), std::string::npos);
+}
+
+TEST(Scenario, UnknownKeyIsRefusedWithItsName) {
+  const InputError e = refusal("controll:\n  Ts: 0.1\n");
+  EXPECT_EQ(e.key(), "controll");
+  EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos);
+  EXPECT_EQ(refusal("control:\n  Tss: 0.1\n").key(), "control.Tss");
+}
+
+TEST(Scenario, WrongTypesNaNAndNegativePeriodAreRefused) {
+  EXPECT_EQ(refusal("control:\n  Ts: fast\n").key(), "control.Ts");
+  EXPECT_EQ(refusal("control:\n  Ts: -0.2\n").key(), "control.Ts");
+  EXPECT_EQ(refusal("control:\n  Kp: [1, .nan, 1, 0, 0, 1]\n").key(), "control.Kp.1");
+  EXPECT_EQ(refusal("current: [0, 0]\n").key(), "current");
+  EXPECT_EQ(refusal("current: -0.2\n").key(), "current");
+  EXPECT_EQ(refusal("control:\n  lambda: .inf\n").key(), "control.lambda");
+  EXPECT_EQ(refusal("control:\n  scheme: 3d\n").key(), "control.scheme");
+  EXPECT_EQ(refusal("duration: 0\n").key(), "duration");
+  EXPECT_EQ(refusal("control:\n  Kd: [1, 1, 1, 0, 0, -3]\n").key(), "control.Kd");
+}
+
+TEST(Scenario, TooFewTargetPointsAreRefused) {
+  const InputError e = refusal("target:\n  points: [[0, 0, 3], [1, 0, 3], [0, 1, 3]]\n");
+  EXPECT_EQ(e.key(), "target.points");
+  EXPECT_NE(e.expected().find("at least 4"), std::string::npos);
+  EXPECT_EQ(refusal("target:\n  points: [[0, 0, 3], [1, 0, 3], [0, 1, 3], [1, 1, -3]]\n").key(), "target.points.3");
+}
+
+TEST(Scenario, MissingVehicleAndPresetFilesAreRefused) {
+  EXPECT_EQ(refusal("vehicle: /nonexistent/boat.yaml\n").key(), "vehicle");
+  EXPECT_EQ(refusal("preset: no-such-preset\n").key(), "preset");
+  EXPECT_THROW(loadScenario({.file = fs::path("/nonexistent/scenario.yaml")}), InputError);
+}
+
+TEST(Scenario, MalformedYamlNamesTheLine) {
+  const InputError e = refusal("control:\n  Ts: [0.2\n");
+  EXPECT_NE(std::string(e.what()).find("line"), std::string::npos);
+}
+
+TEST(Scenario, SetUsesTheSameValidation) {
+  EXPECT_EQ(refusal("{}\n", {"control.Ts=-1"}).key(), "control.Ts");
+  EXPECT_EQ(refusal("{}\n", {"control.nope=1"}).key(), "control.nope");
+  EXPECT_EQ(refusal("{}\n", {"current.7=1"}).key(), "current.7");
+  EXPECT_EQ(refusal("{}\n", {"noequals"}).key(), "noequals");
+  EXPECT_EQ(refusal("{}\n", {"control.Kp=[1,2]"}).key(), "control.Kp");
+}
+
+TEST(Scenario, EveryPresetLoads) {
+  const auto presets = listPresets();
+  ASSERT_GE(presets.size(), 8u);
+  for (const auto& [name, description] : presets) {
+    EXPECT_NO_THROW(loadScenario({.preset = name})) << name;
+    EXPECT_FALSE(description.empty()) << name;
+  }
+}
+
+}  // namespace
+}  // namespace seahold::io
