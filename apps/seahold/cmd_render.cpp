@@ -3,6 +3,7 @@
 // angles, and the pixel homography 1H0 from frame 0 to that frame induced by the seabed, h33 = 1).
 // Files are written under a temporary name and renamed once complete.
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 #include <string>
 
@@ -43,7 +44,7 @@ void renderScenario(const std::string& scenario_path, const std::string& out_dir
     const fs::path tmp = dir / (name + ".tmp.png");
     if (!cv::imwrite(tmp.string(), frame)) throw InputError("", "--out", out_dir, "a writable folder");
     fs::rename(tmp, dir / name);
-    const Vec3 rpy = rpyFromRotation(wMc.R) * 180.0 / M_PI;
+    const Vec3 rpy = rpyFromRotation(wMc.R) * 180.0 / std::numbers::pi;
     const Mat3 H = renderer.planeHomography(wMc0, wMc);
     truth << fmt::format("{},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}", k, t, wMc.t.x(), wMc.t.y(), wMc.t.z(),
                          rpy.x(), rpy.y(), rpy.z());
