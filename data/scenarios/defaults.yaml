@@ -36,7 +36,7 @@ noise:
   per_point: false           # false: one draw per period shared by all points, as (6.31) prints
   quantise_px: false         # round image points to whole pixels (A6)
 duration: 600.0              # simulated seconds
-integration_step: 0.01       # RK4 step, s
+integration_step: 0.02       # RK4 step, s: |lambda h| < 0.06 for ANGUS (vehicle/propagator.hpp); run 2 agrees with 5 ms to 0.1 mm
 hold_radius: 2.0             # beyond this distance from the start the vehicle is lost (A4), m
 settle_window: 100.0         # the final window over which "held" is judged (A4), s
 seed: 1

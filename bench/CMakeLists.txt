@@ -1,0 +1,16 @@
+# Google Benchmark programs; speed is measured here, never in tests.
+function(seahold_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+endfunction()
+
+if(TARGET seahold_experiments)
+  seahold_bench(bench_control_period SOURCES control_period_bench.cpp DEPS seahold::experiments seahold::sim)
+endif()
+if(TARGET seahold_scene AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cpp)
+  seahold_bench(bench_render SOURCES render_bench.cpp DEPS seahold::scene ${OpenCV_LIBS})
+endif()
+if(TARGET seahold_tracking AND TARGET seahold_geometry AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tracker_bench.cpp)
+  seahold_bench(bench_tracker SOURCES tracker_bench.cpp DEPS seahold::tracking seahold::geometry ${OpenCV_LIBS})
+endif()
