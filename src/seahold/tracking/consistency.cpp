@@ -100,23 +100,39 @@ AffineFitResult fitAffine(const cv::Mat& current, AffineTemplate& tmpl, const Af
     }
     float b[6] = {0, 0, 0, 0, 0, 0};
     float r2 = 0;
+    const unsigned char* data = current.ptr<unsigned char>(0);
+    const std::size_t step = current.step[0];
     for (int r = 0; r < w; ++r) {
       const float v = static_cast<float>(r - h);
-      for (int c = 0; c < w; ++c) {
+      float x = -a11 * h + a12 * v + d1;  // the warped co-ordinates move by (a11, a21) a column
+      float y = -a21 * h + a22 * v + d2;
+      const float* tr = tmpl.intensity.data() + r * w;
+      const float* gu = tmpl.grad_u.data() + r * w;
+      const float* gv = tmpl.grad_v.data() + r * w;
+      float bu0 = 0, bu1 = 0, bv0 = 0, bv1 = 0, bu = 0, bv = 0;
+      for (int c = 0; c < w; ++c, x += a11, y += a21) {
+        const int i = static_cast<int>(x), j = static_cast<int>(y);
+        const float fx = x - static_cast<float>(i), fy = y - static_cast<float>(j);
+        const unsigned char* p0 = data + static_cast<std::size_t>(j) * step + i;
+        const unsigned char* p1 = p0 + step;
+        const float jv = (1.0f - fy) * (p0[0] + fx * (p0[1] - p0[0])) + fy * (p1[0] + fx * (p1[1] - p1[0]));
+        const float e = gain * jv + offset - tr[c];
+        const float eu = e * gu[c], ev = e * gv[c];
         const float u = static_cast<float>(c - h);
-        const int k = r * w + c;
-        const float j = sampleBilinear(current, a11 * u + a12 * v + d1, a21 * u + a22 * v + d2);
-        const float e = gain * j + offset - tmpl.intensity[static_cast<std::size_t>(k)];
-        const float eu = e * tmpl.grad_u[static_cast<std::size_t>(k)];
-        const float ev = e * tmpl.grad_v[static_cast<std::size_t>(k)];
-        b[0] += u * eu;
-        b[1] += v * eu;
-        b[2] += u * ev;
-        b[3] += v * ev;
-        b[4] += eu;
-        b[5] += ev;
+        bu0 += u * eu;
+        bu += eu;
+        bv0 += u * ev;
+        bv += ev;
         r2 += e * e;
       }
+      bu1 = v * bu;
+      bv1 = v * bv;
+      b[0] += bu0;
+      b[1] += bu1;
+      b[2] += bv0;
+      b[3] += bv1;
+      b[4] += bu;
+      b[5] += bv;
     }
     result.rms_grey = std::sqrt(r2 / static_cast<float>(n));
     result.residual = result.rms_grey / std::max(tmpl.sd, 1e-6);

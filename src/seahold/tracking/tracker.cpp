@@ -21,6 +21,8 @@ std::optional<std::string> TrackerOptions::validate() const {
   if (!(x84_min_mad >= 0.0)) return "x84_min_mad = " + std::to_string(x84_min_mad) + ", expected >= 0";
   if (affine_max_iterations < 1)
     return "affine_max_iterations = " + std::to_string(affine_max_iterations) + ", expected >= 1";
+  if (!(affine_epsilon_px > 0.0))
+    return "affine_epsilon_px = " + std::to_string(affine_epsilon_px) + ", expected > 0";
   return std::nullopt;
 }
 
@@ -46,7 +48,7 @@ KltOptions TrackerOptions::klt() const {
 AffineFitOptions TrackerOptions::affine() const {
   return {.window = window,
           .max_iterations = affine_max_iterations,
-          .epsilon = epsilon_px,
+          .epsilon = affine_epsilon_px,
           .photometric_normalisation = photometric_normalisation};
 }
 

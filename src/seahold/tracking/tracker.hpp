@@ -34,7 +34,8 @@ struct TrackerOptions {
   bool x84 = true;              ///< run the consistency monitor (R4.3)
   double x84_k = 5.2;           ///< k of the X84 rule, in MADs
   double x84_min_mad = 0.02;    ///< floor on the MAD of the (dimensionless) affine residuals
-  int affine_max_iterations = 10;
+  int affine_max_iterations = 2;     ///< of the affine fit per frame: warm-started, it converges over frames
+  double affine_epsilon_px = 0.05;   ///< affine fit stops when the window corners move less, px
   bool photometric_normalisation = false;  ///< gain + offset per window (R4.6)
 
   /// Empty when valid, else a sentence naming the field, its value and what is expected.
