@@ -3,3 +3,5 @@ seahold_test(test_geometry_tsai SOURCES tsai_decomposition_test.cpp DEPS seahold
 seahold_test(test_geometry_depth_ratio SOURCES depth_ratio_test.cpp DEPS seahold::geometry)
 seahold_test(test_geometry_robust_homography SOURCES robust_homography_test.cpp DEPS seahold::geometry ${OpenCV_LIBS})
 seahold_test(test_geometry_fundamental SOURCES fundamental_test.cpp DEPS seahold::geometry seahold::camera ${OpenCV_LIBS})
+seahold_test(test_geometry_hartley SOURCES hartley_test.cpp DEPS seahold::geometry)
+seahold_test(test_geometry_null_vector SOURCES null_vector_test.cpp DEPS seahold::geometry)

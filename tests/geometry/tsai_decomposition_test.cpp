@@ -85,15 +85,14 @@ Vec3 perturbedPrior(Rng& rng, const Vec3& n) {
 
 TEST(Tsai, RecoversRandomGeneralPoses) {
   Rng rng(500);
-  int general = 0;
   int selected_with_perturbed_prior = 0;
   for (int k = 0; k < 500; ++k) {
     const auto s = randomPlanarScene(rng, 5);
     const Mat3 H = homographyFromMotion(s.cRd, s.ctd / s.d, s.n_d);
     const TsaiResult r = decomposeHomographyTsai(H);
     ASSERT_TRUE(r.ok());
-    general += r.multiplicity == 1;
-    if (r.multiplicity == 1) EXPECT_EQ(r.count, 4);
+    EXPECT_EQ(r.multiplicity, 1);
+    EXPECT_EQ(r.count, 4);
     expectCandidatesExplain(r, H, 1e-10);
     bool truth_found = false;
     for (const PlanarMotion& c : r.candidates()) truth_found = truth_found || sameMotion(c, s.cRd, s.ctd / s.d, s.n_d, 1e-9);
@@ -115,7 +114,6 @@ TEST(Tsai, RecoversRandomGeneralPoses) {
     for (const PlanarMotion& c : r.candidates()) EXPECT_TRUE(openCvHas(cv, c, cv_tol)) << "pose " << k;
   }
   EXPECT_GE(selected_with_perturbed_prior, 490);
-  EXPECT_EQ(general, 500);
 }
 
 TEST(Tsai, ExactFivePointHomographyGivesExactMotion) {
@@ -155,6 +153,29 @@ TEST(Tsai, PureRotationIsMultiplicityThree) {
     bool found = false;
     for (const Mat3& Rcv : cv.R) found = found || maxAbs(Rcv - R) < 1e-10;
     EXPECT_TRUE(found);
+  }
+}
+
+TEST(Tsai, DltOfAPureRotationIsMultiplicityThree) {
+  // A vehicle on station (H = I up to DLT rounding) or turning in place: the gaps are rounding,
+  // below rotation_tol, so the prior normal is kept instead of one made of noise.
+  Rng rng(14);
+  for (int k = 0; k < 50; ++k) {
+    test::TwoViews s;
+    s.n_d = test::randomNormal(rng, 0.5);
+    s.d = 3.0;
+    s.cRd = (k == 0) ? Mat3::Identity() : rotationFromThetaU(test::randomUnit(rng) * rng.uniform(0.0, 0.3));
+    s.ctd.setZero();
+    test::pointsOnPlane(s, rng, 5);
+    ASSERT_TRUE(test::project(s));
+    const auto fit = fitHomographyDlt(s.m_d, s.m_c);
+    ASSERT_TRUE(fit);
+    const TsaiResult r = decomposeHomographyTsai(fit->H);
+    EXPECT_EQ(r.multiplicity, 3) << k << " sigma " << r.sigma.transpose();
+    const auto m = selectMotion(r, s.m_d, s.n_d);
+    ASSERT_TRUE(m);
+    EXPECT_LT(maxAbs(m->cRd - s.cRd), 1e-9);
+    EXPECT_EQ(m->n_d, s.n_d.normalized());
   }
 }
 
@@ -216,7 +237,9 @@ TEST(Tsai, RotationAndTranslationAlongCurrentNormalIsMultiplicityTwo) {
     ASSERT_TRUE(m);
     EXPECT_TRUE(sameMotion(*m, s.cRd, s.ctd / s.d, s.n_d, 1e-10)) << k;
     const auto cv = openCvDecompose(H);
-    if (!cv.R.empty()) EXPECT_LT(openCvDistance(cv, *m), 1e-7) << k;
+    if (!cv.R.empty()) {
+      EXPECT_LT(openCvDistance(cv, *m), 1e-7) << k;
+    }
   }
 }
 

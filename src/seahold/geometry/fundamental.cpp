@@ -58,7 +58,7 @@ Result<FundamentalFit> fitFundamental8Point(std::span<const Vec2> p_d, std::span
     const Vec2 b = Tc->apply(p_c[i]);
     const double x = a.x(), y = a.y(), xp = b.x(), yp = b.y();
     q << xp * x, xp * y, xp, yp * x, yp * y, yp, x, y, 1.0;  // (4.13)
-    QtQ.selfadjointView<Eigen::Lower>().rankUpdate(q);
+    QtQ.noalias() += q * q.transpose();
   }
   const NullVector nv = smallestEigenvector(QtQ);
   if (!(nv.trace > 0.0) || std::sqrt(nv.lambda1 / nv.trace) < options.min_singular_ratio)

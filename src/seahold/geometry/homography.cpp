@@ -98,8 +98,8 @@ Result<HomographyFit> fitHomographyDlt(std::span<const Vec2> m_d, std::span<cons
     const double x = a.x(), y = a.y(), xp = b.x(), yp = b.y();
     r1 << x, y, 1.0, 0.0, 0.0, 0.0, -xp * x, -xp * y, -xp;
     r2 << 0.0, 0.0, 0.0, x, y, 1.0, -yp * x, -yp * y, -yp;
-    QtQ.selfadjointView<Eigen::Lower>().rankUpdate(r1);
-    QtQ.selfadjointView<Eigen::Lower>().rankUpdate(r2);
+    QtQ.noalias() += r1 * r1.transpose();
+    QtQ.noalias() += r2 * r2.transpose();
   }
   const NullVector nv = smallestEigenvector(QtQ);
   if (!(nv.trace > 0.0) || std::sqrt(nv.lambda1 / nv.trace) < options.min_singular_ratio)

@@ -10,7 +10,7 @@ namespace seahold::geometry {
 namespace {
 
 constexpr int kMaxIterations = 60;
-constexpr int kComplementIterations = 8;
+constexpr int kComplementIterations = 12;
 
 Vec9 startVector() {
   Vec9 v;

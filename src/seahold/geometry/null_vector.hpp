@@ -7,8 +7,10 @@
 // mu = 1e-12 trace(M), whose Cholesky factor exists for any M >= 0; each step multiplies the
 // error by (lambda_0 + mu) / (lambda_1 + mu). The second-smallest eigenvalue lambda_1, which
 // says whether the null space is a line (lambda_1 > 0) or larger (a degenerate configuration),
-// is estimated by the same iteration restricted to the orthogonal complement of h; the estimate
-// is a Rayleigh quotient, so it never underestimates lambda_1 by more than rounding.
+// is estimated by a few steps of the same iteration restricted to the orthogonal complement of
+// h. The estimate is a Rayleigh quotient there, so it never underestimates lambda_1 by more than
+// rounding; it converges as lambda_1 / lambda_2, so it is tight exactly when it matters (a
+// near-degenerate system, lambda_1 << lambda_2) and may exceed lambda_1 otherwise.
 // Fixed-size, allocation-free, about ten times faster than a full 9 x 9 eigen-decomposition.
 #include <Eigen/Core>
 
