@@ -10,7 +10,11 @@ namespace seahold::scene {
 namespace {
 
 TextureOptions small(SeabedType type, std::uint64_t seed = 1) {
-  return {.type = type, .seed = seed, .tile_texels_log2 = 9, .texel_m = 1e-3};
+  TextureOptions o;
+  o.type = type;
+  o.seed = seed;
+  o.tile_texels_log2 = 9;
+  return o;
 }
 
 TEST(SeabedTexture, MipLevelsKeepTheMean) {
@@ -48,7 +52,11 @@ TEST(SeabedTexture, SameSeedSameTextureOtherSeedOther) {
 TEST(SeabedTexture, ScenesHaveContrastAndThePipeIsBright) {
   double pipe = 0;
   for (auto type : {SeabedType::Gravel, SeabedType::ConcreteBottom, SeabedType::ConcreteBlock, SeabedType::HosePipe}) {
-    const auto tex = SeabedTexture::generate({.type = type, .seed = 2, .tile_texels_log2 = 10});
+    TextureOptions o;
+    o.type = type;
+    o.seed = 2;
+    o.tile_texels_log2 = 10;
+    const auto tex = SeabedTexture::generate(o);
     cv::Scalar mean, sd;
     cv::meanStdDev(tex.level(0), mean, sd);
     EXPECT_GT(sd[0], 0.02) << seabedTypeName(type);
