@@ -9,6 +9,14 @@
 
 namespace seahold::vehicle {
 
+/// Sines and cosines of the Euler angles, computed once for J1, J2 and g(eta).
+struct EulerTrig {
+  double cphi, sphi, cth, sth, cpsi, spsi;
+  explicit EulerTrig(const Vec3& rpy);
+  Mat3 J1() const;  ///< (2.3)
+  Mat3 J2() const;  ///< (2.4), precondition cth != 0
+};
+
 /// J1(eta_o) = wRb = Rz(psi) Ry(theta) Rx(phi) (2.3); rotates body vectors into W.
 /// Same matrix as seahold::rotationFromRpy.
 Mat3 J1(const Vec3& rpy);
@@ -29,6 +37,9 @@ Vec6 etaDot(const Vec6& eta, const Vec6& nu);
 /// Body-frame current [u_c v_c w_c] = J1^T [X_c Y_c Z_c]_dot (2.28), from the sea current
 /// velocity Vc_W (m/s) given in the Earth frame.
 Vec3 bodyCurrent(const Vec6& eta, const Vec3& Vc_W);
+
+/// bodyCurrent with the trigonometry already done.
+Vec3 bodyCurrent(const EulerTrig& trig, const Vec3& Vc_W);
 
 /// Velocity relative to the water nu_tilde = [u-u_c, v-v_c, w-w_c, p, q, r] (2.29), with the
 /// body current from bodyCurrent(eta, Vc_W).

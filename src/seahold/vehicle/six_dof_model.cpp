@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <Eigen/LU>
+
 #include "seahold/core/error.hpp"
 #include "seahold/vehicle/kinematics.hpp"
 
@@ -65,7 +67,7 @@ SixDofModel::SixDofModel(SixDofParams params, std::string name)
     : params_(std::move(params)), name_(std::move(name)) {
   const auto problem = params_.validate();
   SEAHOLD_CHECK(!problem, problem ? problem->message() : std::string());
-  lu_M_.compute(params_.M);
+  M_inv_ = Eigen::PartialPivLU<Mat6>(params_.M).inverse();
 }
 
 Vec6 coriolisVector(const Mat6& M, const Vec6& nu) {
@@ -80,31 +82,38 @@ Vec6 coriolisVector(const Mat6& M, const Vec6& nu) {
   return C;
 }
 
-Vec6 restoringVector(const Vec6& eta, double W, double B, double H) {
-  const double cphi = std::cos(eta[3]), sphi = std::sin(eta[3]);
-  const double cth = std::cos(eta[4]), sth = std::sin(eta[4]);
+namespace {
+Vec6 restoring(const EulerTrig& t, double W, double B, double H) {
   Vec6 g;  // (2.32)
-  g << (B - W) * sth, (W - B) * cth * sphi, (W - B) * cth * cphi, -H * B * cth * sphi, -H * B * sth, 0.0;
+  g << (B - W) * t.sth, (W - B) * t.cth * t.sphi, (W - B) * t.cth * t.cphi, -H * B * t.cth * t.sphi,
+      -H * B * t.sth, 0.0;
   return g;
+}
+}  // namespace
+
+Vec6 restoringVector(const Vec6& eta, double W, double B, double H) {
+  return restoring(EulerTrig(eta.tail<3>()), W, B, H);
 }
 
 SixDofForces SixDofModel::forces(const Vec6& eta, const Vec6& nu, const Vec3& Vc_W, const Vec4& U) const {
   const SixDofParams& P = params_;
-  const Vec6 nu_tilde = relativeVelocity(eta, nu, Vc_W);
+  const EulerTrig trig(eta.tail<3>());
+  Vec6 nu_tilde = nu;
+  nu_tilde.head<3>() -= bodyCurrent(trig, Vc_W);  // (2.28)
   const Vec6 f = nu_tilde.cwiseProduct(nu_tilde.cwiseAbs() + P.D);
   const double u = nu[0], v = nu[1], r = nu[5];
   const Vec4 absU = U.cwiseAbs();
   SixDofForces out;
   out.drag = P.B0 * f + sgn(u) * (P.B_sign_u * f);
   out.coriolis = coriolisVector(P.M, nu);
-  out.restoring = restoringVector(eta, P.W, P.B, P.H);
-  out.thrust = (P.E0 + u * P.E_u + v * P.E_v + r * P.E_r) * U +
-               (P.F0 + u * P.F_u + v * P.F_v + r * P.F_r) * absU;  // (2.33)
+  out.restoring = restoring(trig, P.W, P.B, P.H);
+  out.thrust = P.E0 * U + u * (P.E_u * U) + v * (P.E_v * U) + r * (P.E_r * U) + P.F0 * absU +
+               u * (P.F_u * absU) + v * (P.F_v * absU) + r * (P.F_r * absU);  // (2.33)
   return out;
 }
 
 Vec6 SixDofModel::nuDot(const Vec6& eta, const Vec6& nu, const Vec3& Vc_W, const Vec4& U) const {
-  return lu_M_.solve(forces(eta, nu, Vc_W, U).total());  // (2.31)
+  return M_inv_ * forces(eta, nu, Vc_W, U).total();  // (2.31)
 }
 
 }  // namespace seahold::vehicle

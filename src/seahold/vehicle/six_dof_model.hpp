@@ -22,12 +22,11 @@
 //
 // Units: M in kg (kg m^2 for rotations), B in N s^2/m^2 (per unit nu~(|nu~| + D)), D in m/s
 // (rad/s), E and F in N (N m) per unit thrust, their velocity parts per (m/s) or (rad/s).
-// M is not symmetric in the identified model: nu_dot is obtained with an LU factorisation of M
-// computed once, when the model is built.
+// M is not symmetric in the identified model: its inverse is computed once, when the model is
+// built, from a partial-pivoting LU factorisation (validate() refuses an ill-conditioned M), and
+// nu_dot = M^-1 tau is then one 6x6 product per evaluation.
 #include <optional>
 #include <string>
-
-#include <Eigen/LU>
 
 #include "seahold/core/types.hpp"
 #include "seahold/vehicle/vehicle_model.hpp"
@@ -78,7 +77,7 @@ class SixDofModel final : public VehicleModel {
  private:
   SixDofParams params_;
   std::string name_;
-  Eigen::PartialPivLU<Mat6> lu_M_;
+  Mat6 M_inv_;
 };
 
 /// C(nu) of (2.34) from the entries of M (row 2 with (w p - u r), SPEC A14).
