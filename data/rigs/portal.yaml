@@ -13,13 +13,16 @@
 # Not in the thesis, chosen here (see the reasons beside each value) so that the three thrust
 # tests of 3.3.2 look like figs. 3.4-3.15: the robot's position within about 1 cm of the model's,
 # its velocity lagging and overshooting at thrust reversal, more on X than on Y:
-#  - profile accelerations: the model asks at most ~0.5 m/s^2 on X (full reverse thrust plus
-#    drag at 1.1 m/s: (300 + 560) N / 1800 kg) and ~0.2 m/s^2 on Y; a stepper portal of this
-#    size jogs at about 1 m/s^2. X carries the whole gantry (Y beam, Z axis, camera), so it is
-#    given less (0.8 m/s^2) than Y (1.5 m/s^2);
-#  - carriage coupling: X is the heavy, long-belt axis: omega_n = 12 rad/s, zeta = 0.35 (a lag
-#    of 2 zeta / omega_n ~ 60 ms and a lightly damped response, "the response time of the X-axis
-#    was too slow, causing the Cartesian robot to overcompensate"); Y: 25 rad/s, zeta 0.5;
+#  - profile accelerations: the model asks at most ~0.4 m/s^2 on X (full thrust from rest,
+#    700 N / 1800 kg; full reverse at 0.8 m/s, (300 + 400) N / 1800 kg) and ~0.2 m/s^2 on Y.
+#    X carries the whole gantry (Y beam, Z axis, camera): it is given 0.5 m/s^2, just above the
+#    model's demand, Y 1.5 m/s^2;
+#  - carriage coupling: X is the heavy, long-belt axis: omega_n = 8 rad/s, zeta = 0.3, a lag
+#    of 2 zeta / omega_n = 75 ms and a lightly damped response ("the response time of the X-axis
+#    was too slow, causing the Cartesian robot to overcompensate"); Y: 25 rad/s, zeta 0.5 (40 ms).
+#    With these, the full surge test gives a largest X error of 8 mm (thesis: about 1 cm) and a
+#    velocity overshoot of about 4 cm/s after the reversal; 0.8 m/s^2 and 12 rad/s halve the
+#    error (4 mm), 0.45 m/s^2 and 6 rad/s double it (16 mm);
 #  - slack: 1 mm of belt play on X, 0.6 mm on Y (the "mechanical slack" the thesis names as a
 #    cause of the overshoot at reversal); inside the play the carriage coasts with friction;
 #  - miss_probability: 2e-5 per step issued while accelerating, so that a 10 s test can lose a
@@ -35,10 +38,10 @@ axes:
     travel_per_rev_m: 0.1
     encoder_counts_per_rev: 2000
     max_speed_mps: 1.5
-    acceleration_mps2: 0.8
-    deceleration_mps2: 0.8
-    natural_frequency_radps: 12
-    damping_ratio: 0.35
+    acceleration_mps2: 0.5
+    deceleration_mps2: 0.5
+    natural_frequency_radps: 8
+    damping_ratio: 0.3
     slack_m: 0.001
     free_damping_per_s: 2.0
     miss_probability: 2.0e-5

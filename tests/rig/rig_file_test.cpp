@@ -76,7 +76,7 @@ TEST(RigFile, RefusesABadValue) {
 }
 
 TEST(RigFile, RefusesAMissingKeyAndAMissingFile) {
-  const auto e = refused("missing", std::regex_replace(shipped(), std::regex("    damping_ratio: 0.35\n"), ""));
+  const auto e = refused("missing", std::regex_replace(shipped(), std::regex("    damping_ratio: 0.3\n"), ""));
   EXPECT_EQ(e.key(), "axes.x.damping_ratio");
   EXPECT_THROW(loadRigFile("/nonexistent/rig.yaml"), InputError);
 }

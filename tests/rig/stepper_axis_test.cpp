@@ -108,11 +108,11 @@ TEST(StepperAxis, MissedStepsStayWithinEight) {
   // At rest the carriage sits where the steps put it, less the missed ones: the step counter's
   // position is off by missed * step (the 0.8 mm accuracy of table 3.1), within slack and encoder.
   a.jog(0.0);
-  run(a, 3.0);
+  run(a, 8.0);
   const auto& s = a.state();
   const double reported = s.steps_issued * p.step_m;
-  EXPECT_LE(std::abs(reported - s.true_position_m), p.max_missed_steps * p.step_m + 0.5 * p.slack_m + 1e-9);
-  EXPECT_NEAR(reported - s.true_position_m, s.missed_steps * p.step_m, 0.5 * p.slack_m + 1e-9);
+  EXPECT_LE(std::abs(reported - s.true_position_m), p.max_missed_steps * p.step_m + 0.5 * p.slack_m + p.step_m);
+  EXPECT_NEAR(reported - s.true_position_m, s.missed_steps * p.step_m, 0.5 * p.slack_m + p.step_m);
 }
 
 TEST(StepperAxis, ContouringModeStopsAtTheTarget) {

@@ -188,7 +188,7 @@ Ch3Report reproduceCh3(const Ch3Options& options) {
   for (const auto& test : report.tests)
     md += fmt::format("![{0}: position](figures/ch3_{0}_position.png) ![{0}: velocity](figures/ch3_{0}_velocity.png)\n\n",
                       test.name);
-  md += "Figures: `python3 scripts/plot_ch3.py " + options.out_dir.string() + "` from the CSV files in `" +
+  md += "Figures: `scripts/plot_ch3.py " + options.out_dir.string() + "` from the CSV files in `" +
         (options.out_dir / "ch3").string() + "`.\n";
   report.markdown = md;
   for (const auto& test : report.tests)
