@@ -1,6 +1,7 @@
 #include "seahold/geometry/null_vector.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -29,7 +30,7 @@ Mat9 randomNormalMatrix(Rng& rng, int null_dim, double noise) {
   return Q.transpose() * Q;
 }
 
-TEST(NullVector, MatchesTheEigenSolver) {
+TEST(NullVector, IsTheSmallestEigenpair) {
   Rng rng(42);
   for (int k = 0; k < 300; ++k) {
     const double noise = (k % 3 == 0) ? 0.0 : (k % 3 == 1 ? 1e-6 : 1e-2);
@@ -40,7 +41,8 @@ TEST(NullVector, MatchesTheEigenSolver) {
     EXPECT_NEAR(std::abs(nv.h.dot(h)), 1.0, 1e-12) << k;
     EXPECT_NEAR(nv.h.norm(), 1.0, 1e-14);
     EXPECT_NEAR(nv.lambda0, std::max(eig.eigenvalues()(0), 0.0), 1e-12 * nv.trace);
-    EXPECT_GE(nv.lambda1, eig.eigenvalues()(1) - 1e-13 * nv.trace);
+    EXPECT_NEAR(nv.lambda1, eig.eigenvalues()(1), 1e-13 * nv.trace);
+    EXPECT_LT((M * nv.h - nv.lambda0 * nv.h).norm(), 1e-12 * nv.trace);
     EXPECT_NEAR(nv.trace, M.trace(), 1e-12 * M.trace());
   }
 }
@@ -56,22 +58,13 @@ TEST(NullVector, FlagsATwoDimensionalNullSpace) {
   }
 }
 
-TEST(NullVector, SecondEigenvalueIsTightNearDegeneracy) {
-  // A two-dimensional null space blurred by noise: lambda_1 << lambda_2, the case the
-  // degeneracy test has to see.
-  Rng rng(44);
-  for (int k = 0; k < 100; ++k) {
-    const Mat9 M = randomNormalMatrix(rng, 2, 1e-4);
-    const NullVector nv = smallestEigenvector(M);
-    const Eigen::SelfAdjointEigenSolver<Mat9> eig(M);
-    EXPECT_LT(nv.lambda1, eig.eigenvalues()(1) * 1.01) << k;
-    EXPECT_GE(nv.lambda1, eig.eigenvalues()(1) - 1e-13 * nv.trace) << k;
-  }
-}
-
-TEST(NullVector, ZeroMatrixHasNoNullVector) {
-  const NullVector nv = smallestEigenvector(Mat9::Zero());
+TEST(NullVector, ZeroOrNonFiniteMatrixHasNoNullVector) {
+  NullVector nv = smallestEigenvector(Mat9::Zero());
   EXPECT_EQ(nv.trace, 0.0);
+  EXPECT_EQ(nv.lambda1, 0.0);
+  Mat9 M = Mat9::Identity();
+  M(3, 3) = std::numeric_limits<double>::infinity();
+  nv = smallestEigenvector(M);
   EXPECT_EQ(nv.lambda1, 0.0);
 }
 
