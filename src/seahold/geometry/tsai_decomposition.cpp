@@ -23,7 +23,8 @@ TsaiResult decomposeHomographyTsai(const Mat3& H, const TsaiOptions& options) {
     out.message = "the homography has a non-finite entry";
     return out;
   }
-  const Eigen::JacobiSVD<Mat3> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  // Square input: no QR preconditioning needed.
+  const Eigen::JacobiSVD<Mat3, Eigen::NoQRPreconditioner> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
   out.sigma = svd.singularValues();
   const double sigma1 = out.sigma(0), sigma2 = out.sigma(1), sigma3 = out.sigma(2);
   if (!(sigma1 > 0.0) || !(sigma3 > options.min_condition * sigma1)) {
