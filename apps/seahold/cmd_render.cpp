@@ -14,7 +14,10 @@
 #include "seahold/core/error.hpp"
 #include "seahold/core/rotation.hpp"
 #include "seahold/scene/render_scenario.hpp"
+#include "commands.hpp"
 #include "seahold/scene/renderer.hpp"
+
+namespace seahold::app {
 
 namespace {
 
@@ -68,3 +71,5 @@ void registerRenderCommand(CLI::App& app) {
   cmd->add_option("--out", *out, "output folder for frame_NNNN.png and truth.csv")->required();
   cmd->callback([scenario, out] { renderScenario(*scenario, *out); });
 }
+
+}  // namespace seahold::app

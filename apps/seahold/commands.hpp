@@ -14,5 +14,7 @@ void registerRunCommand(CLI::App& app);
 void registerPresetsCommand(CLI::App& app);
 void registerSweepCommand(CLI::App& app);
 void registerReproduceCommand(CLI::App& app);
+void registerRenderCommand(CLI::App& app);
+void registerTrackCommand(CLI::App& app);
 
 }  // namespace seahold::app

@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   app::registerPresetsCommand(cli);
   app::registerSweepCommand(cli);
   app::registerReproduceCommand(cli);
+  app::registerRenderCommand(cli);
+  app::registerTrackCommand(cli);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

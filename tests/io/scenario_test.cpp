@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -13,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path writeTemp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "seahold-scenario-test";
+  // One folder per process: CTest runs the cases of this file in parallel.
+  const fs::path dir = fs::temp_directory_path() / ("seahold-scenario-test-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;

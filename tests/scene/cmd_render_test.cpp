@@ -9,7 +9,10 @@
 
 #include "seahold/core/error.hpp"
 
+namespace seahold::app {
 void registerRenderCommand(CLI::App& app);
+}
+using seahold::app::registerRenderCommand;
 
 namespace {
 

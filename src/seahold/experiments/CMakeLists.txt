@@ -1,3 +1,3 @@
 seahold_module(experiments
-  SOURCES sweep.cpp ch6.cpp
-  DEPS seahold::sim seahold::io TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)
+  SOURCES sweep.cpp ch3.cpp ch6.cpp
+  DEPS seahold::sim seahold::io seahold::rig TBB::tbb fmt::fmt nlohmann_json::nlohmann_json)

@@ -84,7 +84,7 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   const fs::path runs = opt.out_dir / "runs";
   std::string md = "## Chapter 6: 2 1/2 D station keeping of the 6-d.o.f. ANGUS model\n\n";
   md += "Command: `seahold reproduce ch6 --out docs` (figures by `scripts/plot_ch6.py`). Ideal points, "
-        "T_s = 0.2 s, one period of delay, RK4 at 10 ms; the outcome rules are those of SPEC A4.\n\n";
+        "T_s = 0.2 s, one period of delay, RK4 at 20 ms; the outcome rules are those of SPEC A4.\n\n";
   std::string brief;
 
   // (a) the 176-run sweep, then the capacity limits.
@@ -130,7 +130,7 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   md += "### T6: the current sweep (R6.3 a)\n\n";
   md += fmt::format("{} runs over X_c = 0..-1.0, Y_c = 0..-0.3, Z_c = 0..-0.3 m/s (`sweep-ch6/results.csv`, "
                     "{:.1f} s wall with -j {}).\n\n",
-                    swept.runs.size(), 0.0, opt.jobs);
+                    swept.runs.size(), swept.wall_time_s, opt.jobs);
   md += "| | thesis | seahold |\n|---|---|---|\n";
   md += fmt::format("| runs held | all 176 return and stay | {} of {} held, {} within 1 cm of the start |\n", held,
                     swept.runs.size(), on_station);
@@ -148,8 +148,8 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   // (b) runs 1-3, thesis scheme and tilt-compensated variant.
   md += "### T7: runs 1-3 (R6.3 b)\n\n";
   md += "Residuals are the mean over the last 100 s, minus the start; tilt is the equilibrium roll/pitch.\n\n";
-  md += "| run | current (m/s) | scheme | status | settling | residual x, y, z | roll, pitch | d* tan(tilt) x, y |\n";
-  md += "|---|---|---|---|---|---|---|---|\n";
+  md += "| run | current (m/s) | scheme | status | settling | limit cycle | residual x, y, z | roll, pitch | d* tan(tilt) x, y |\n";
+  md += "|---|---|---|---|---|---|---|---|---|\n";
   const char* currents[] = {"(-0.2, -0.1, -0.1)", "(-0.6, -0.2, -0.2)", "(-0.9, -0.3, -0.3)"};
   for (int run = 1; run <= 3; ++run) {
     for (const std::string scheme : {"2.5d", "2.5d-tilt-compensated"}) {
@@ -158,8 +158,9 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
       const RunRecord r = runPreset(name, {"control.scheme=" + scheme}, runs / folder, opt);
       const auto& o = r.outcome;
       const double roll = o.final_orientation_error_deg.x() * M_PI / 180, pitch = o.final_orientation_error_deg.y() * M_PI / 180;
-      md += fmt::format("| {} | {} | {} | {} | {} | {}, {}, {} | {:+.2f}, {:+.2f} deg | {}, {} |\n", run,
+      md += fmt::format("| {} | {} | {} | {} | {} | {:.1f} mm | {}, {}, {} | {:+.2f}, {:+.2f} deg | {}, {} |\n", run,
                         currents[run - 1], scheme, sim::toString(o.status), seconds(o.settling_time_s),
+                        o.limit_cycle_m * 1e3,
                         mm(o.final_position_error_m.x()), mm(o.final_position_error_m.y()),
                         mm(o.final_position_error_m.z()), o.final_orientation_error_deg.x(),
                         o.final_orientation_error_deg.y(), mm(-3.0 * std::tan(pitch)), mm(3.0 * std::tan(roll)));
@@ -169,7 +170,19 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   md += "\nThesis: settling about 50 s (run 1) to 150 s (run 3); run 2 residual 0.8 mm X, -2.5 mm Y, -0.05 deg "
         "roll, -0.02 deg pitch. With the printed model the vehicle tilts by degrees under the current (A9), the "
         "integral action zeroes the controlled point's image error, and the station offset follows d* tan(tilt) "
-        "(last column; the sign of x follows pitch, of y minus roll). The tilt-compensated task removes it.\n\n";
+        "(last column: x = -d* tan(pitch), y = +d* tan(roll)). The tilt-compensated task removes it.\n\n"
+        "Settling is the time after which the position stays within 1 cm of its final mean (A4). The high surge "
+        "gains make the thrusters ring (the thesis's figs. 6.6 and 6.23); where that limit cycle is 2 cm or more "
+        "peak to peak the position never stays in the 1 cm band, and the settling time is the end of the run or "
+        "`never`. The thesis read its 50-150 s from the plots' envelopes.\n\n";
+
+  md += "Figures (as figs. 6.2-6.8): ";
+  for (const char* fig : {"position_error", "orientation_error", "task_translation", "task_rotation", "thrusters",
+                          "pixel_errors", "feature_trajectories"})
+    md += fmt::format("[{0}](runs/ch6-run1/figures/{0}.png) ", fig);
+  md += "of run 1; the same names under `runs/ch6-run2/`, `runs/ch6-run3/` and the `-tilt-compensated` folders.\n\n"
+        "![run 2 position error](runs/ch6-run2/figures/position_error.png)\n"
+        "![run 2 tilt-compensated position error](runs/ch6-run2-tilt-compensated/figures/position_error.png)\n\n";
 
   // (c) slow PID.
   const RunRecord fast = runPreset("ch6-run1", {}, {}, opt);
@@ -182,6 +195,9 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
                     slow.outcome.max_excursion_m);
   md += fmt::format("| slow PID on a 512 x 512 image | two features leave the view | {}: {} |\n\n",
                     sim::toString(bounded.outcome.status), bounded.outcome.stop_reason);
+  md += fmt::format("Fewest target points in view with the slow PID on a 512 x 512 image: {} of 5 "
+                    "(![trajectories](runs/ch6-slow-pid-bounded/figures/feature_trajectories.png)).\n\n",
+                    bounded.outcome.min_features);
 
   // (d) target slope, exact points then with image quantisation (A6).
   md += "### T9: target orientation (R6.3 d)\n\n";
@@ -199,6 +215,7 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
     };
     md += fmt::format("| {} deg | {} | {} |\n", slope, cell(exact.outcome), cell(quant.outcome));
   }
+  md += "\n![slopes](figures/ch6_slopes.png)\n";
   md += "\nThesis: converges up to 75 deg (2 mm Z error), 6.5 cm X / 4.5 cm Y / 40 cm Z errors at 80 deg, unstable "
         "beyond. A6: with exact points the homography is exact in double precision, so the slope only changes the "
         "conditioning; rounding the image points to whole pixels (a tracker's quantisation) shows where it matters.\n\n";

@@ -146,6 +146,7 @@ SweepResult runSweep(const SweepSpec& spec, const std::filesystem::path& out_dir
     for (const auto& [status, n] : counts) j["status_counts"][status] = n;
     io::writeFileAtomically(out_dir / "summary.json", j.dump(2) + "\n");
   }
+  result.wall_time_s = wall;
   result.brief = fmt::format("sweep: {} of {} runs finished in {:.2f} s with -j {}", finished, points.size(), wall,
                              spec.jobs);
   for (const auto& [status, n] : counts) result.brief += fmt::format("\n  {:>10}: {}", status, n);

@@ -39,6 +39,7 @@ struct SweepRun {
 struct SweepResult {
   std::vector<SweepRun> runs;  ///< in grid order
   std::string brief;           ///< a few lines for the terminal
+  double wall_time_s = 0.0;
 };
 
 /// All combinations, first axis slowest. Every variant is validated before any runs.

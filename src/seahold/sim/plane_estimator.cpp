@@ -1,5 +1,7 @@
 #include "seahold/sim/plane_estimator.hpp"
 
+#include <algorithm>
+
 #include "seahold/geometry/depth_ratio.hpp"
 #include "seahold/geometry/homography.hpp"
 #include "seahold/geometry/robust_homography.hpp"
@@ -30,7 +32,17 @@ geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>
   }
   const auto tsai = geometry::decomposeHomographyTsai(out.H);
   if (!tsai.ok()) return geometry::Result<PlaneEstimate>::failed(tsai.failure, tsai.message);
-  const auto motion = geometry::selectMotion(tsai, m_d, prior_n_d_);
+  auto motion = geometry::selectMotion(tsai, m_d, prior_n_d_);
+  if (!motion && tsai.count > 0) {
+    // Near the station H is close to a rotation: t/d -> 0 and the normal of case 1 is ill
+    // conditioned, so with noisy points every candidate may put some point behind a camera by a
+    // rounding error. The candidates then differ mainly by their normal; keep the one closest
+    // to the previous normal, which is the continuous choice.
+    const auto cands = tsai.candidates();
+    motion = *std::max_element(cands.begin(), cands.end(), [&](const auto& a, const auto& b) {
+      return a.n_d.dot(prior_n_d_) < b.n_d.dot(prior_n_d_);
+    });
+  }
   if (!motion)
     return geometry::Result<PlaneEstimate>::failed(GeometryFailure::NoValidSolution,
                                                    "no decomposition puts every point in front of both cameras");
