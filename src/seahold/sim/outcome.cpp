@@ -108,7 +108,7 @@ Outcome assessOutcome(const Trajectory& traj, const Vec6& start_eta, const std::
     o.settling_time_s.reset();
   } else {
     o.status = Status::Held;
-    o.stop_reason = fmt::format("held: stationary over the final {:.0f} s with a residual of {:.1f} mm",
+    o.stop_reason = fmt::format("stationary over the final {:.0f} s with a residual of {:.1f} mm",
                                 criteria.settle_window_s, o.final_position_error_m.norm() * 1e3);
   }
   return o;

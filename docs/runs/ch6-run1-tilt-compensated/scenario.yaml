@@ -1,0 +1,38 @@
+name: ch6-run1
+description: "Ch. 6 run 1 (figs. 6.2-6.8): weak current (-0.2, -0.1, -0.1) m/s, perfect tracking"
+preset: ~
+vehicle: angus003
+camera: table5.1
+image:
+  bounded: false
+  margin_px: 0
+target:
+  points: [[0.25, 0.25, 3.0], [0.25, -0.25, 3.0], [-0.25, -0.25, 3.0], [-0.25, 0.25, 3.0], [0.5, 0.1, 3.0]]
+  slope_deg: 0.0
+  slope_centre_z: 3.0
+current: [-0.2, -0.1, -0.1]
+initial:
+  eta: [0, 0, 0, 0, 0, 0]
+  nu: [0, 0, 0, 0, 0, 0]
+control:
+  scheme: 2.5d-tilt-compensated
+  Ts: 0.2
+  delay: 1
+  lambda: 1.0
+  Kp: [6.0, 4.0, 1.2, 0.0, 0.0, 0.5]
+  Kd: [6.0, 6.0, 1.2, 0.0, 0.0, 3.0]
+  Ki: [0.1, 0.2, 0.02, 0.0, 0.0, 0.01]
+  dstar: 3.0
+  controlled_point: 0
+  saturation: true
+  integral_limit: ~
+  estimator: dlt
+noise:
+  sigma_pix: 0.0
+  per_point: false
+  quantise_px: false
+duration: 600.0
+integration_step: 0.02
+hold_radius: 2.0
+settle_window: 100.0
+seed: 1
