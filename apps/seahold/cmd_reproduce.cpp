@@ -8,6 +8,7 @@
 #include "run_folder.hpp"
 #include "seahold/core/error.hpp"
 #include "seahold/experiments/ch3.hpp"
+#include "seahold/experiments/ch5.hpp"
 #include "seahold/experiments/ch6.hpp"
 #include "seahold/io/atomic_file.hpp"
 
@@ -40,13 +41,18 @@ void assembleReport(const std::filesystem::path& out) {
 void reproduceCommand(const ReproduceArgs& a) {
   prepareRunFolder(a.out);
   const bool all = a.chapter == "all";
-  if (!all && a.chapter != "ch3" && a.chapter != "ch6")
-    throw InputError("command line", "chapter", a.chapter, "ch3, ch6 or all");
+  if (!all && a.chapter != "ch3" && a.chapter != "ch5" && a.chapter != "ch6")
+    throw InputError("command line", "chapter", a.chapter, "ch3, ch5, ch6 or all");
   if (a.chapter == "ch3" || all) {
     const auto report = experiments::reproduceCh3(std::filesystem::path(a.out));
     io::writeFileAtomically(std::filesystem::path(a.out) / "reproduction-ch3.md", report.markdown);
     std::printf("%s\n", report.brief.c_str());
     runPythonScript("plot_ch3.py", "'" + std::string(a.out) + "'");
+  }
+  if (a.chapter == "ch5" || all) {
+    const auto report = experiments::reproduceCh5({.out_dir = a.out, .quick = a.quick});
+    std::printf("%s\n", report.brief.c_str());
+    runPythonScript("plot_ch5.py", "'" + std::string(a.out) + "'");
   }
   if (a.chapter == "ch6" || all) {
     experiments::Ch6Options opt{.out_dir = a.out, .jobs = a.jobs, .quick = a.quick, .stop = &stopRequested()};
@@ -61,7 +67,7 @@ void reproduceCommand(const ReproduceArgs& a) {
 void registerReproduceCommand(CLI::App& app) {
   auto args = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = app.add_subcommand("reproduce", "Re-run a chapter's experiments and write its report");
-  cmd->add_option("chapter", args->chapter, "ch3 | ch6 | all")->required();
+  cmd->add_option("chapter", args->chapter, "ch3 | ch5 | ch6 | all")->required();
   cmd->add_option("--out", args->out, "Output folder for report.md, figures/ and runs/");
   cmd->add_option("-j,--jobs", args->jobs, "Parallel runs")->check(CLI::Range(1, 256));
   cmd->add_flag("--quick", args->quick, "Shorter runs and coarser sweeps (a smoke test, not the report)");

@@ -1,1 +1,2 @@
 seahold_test(test_experiments_sweep SOURCES sweep_test.cpp DEPS seahold::experiments)
+seahold_test(test_experiments_ch5 SOURCES ch5_test.cpp DEPS seahold::experiments)
