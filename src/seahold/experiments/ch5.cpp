@@ -566,7 +566,9 @@ Ch5Report reproduceCh5(const Ch5Options& options) {
       "others left the image, which depends on where each window size selects its features: the count and (5.8) "
       "give a weak ranking, as the thesis itself concluded (the influence of the "
       "window was \"not quantifiable\" from its two experiments, in a tank clouded by dust). The error against "
-      "the truth, which the tank could not give, ranks the windows more finely. {}\n\n",
+      "the truth, which the tank could not give, ranks the windows more finely. In these runs it grows with the "
+      "distance travelled and falls back as the camera returns (figure), so most of it is a bias that depends on "
+      "where a feature is in the image rather than a random walk. {}\n\n",
       window_tracking_losses, window_losses,
       interior_best
           ? "It is smallest for a mid-size window: a small window averages fewer pixels against the sensor noise, "
@@ -620,20 +622,29 @@ Ch5Report reproduceCh5(const Ch5Options& options) {
       if (r.sd_u_px + r.sd_v_px > p.sd_u_px + p.sd_v_px) falls = false;
     }
   }
+  const auto& dim = report.illumination.front();
+  const auto& bright = report.illumination.back();
+  const double sd_ratio = (dim.sd_u_px + dim.sd_v_px) / std::max(bright.sd_u_px + bright.sd_v_px, 1e-12);
+  const double shot_ratio = std::sqrt(bright.mean_grey / std::max(dim.mean_grey, 1e-12));
   int failed = 0;
   for (const auto& r : report.illumination)
     if (r.frames < static_frames || r.n_final < kStopBelow) ++failed;
   md += fmt::format(
-      "\nThesis: the tracker ran between 30 % and 55 % only, its s.d. falling (roughly exponentially) as the "
-      "light rose, and failed when the scene was over-lit. Ours: the s.d. {} as the light rises, and {} of the "
-      "{} levels failed. {}\n\n",
-      falls ? "falls at every step" : "does not fall at every step", failed, report.illumination.size(),
-      failed == 0
-          ? "The rendered gravel at 70 % is still far from saturation and the simulated sensor's dark noise is "
-            "small, so neither the dim nor the over-lit failure of the tank appears between 20 % and 70 %: the "
-            "thesis's levels are input voltages of a transformer-driven lamp and a camera of unknown gain, which "
-            "the renderer's lamp level does not reproduce one to one."
-          : "The levels that failed are marked by fewer frames or features in the table.");
+      "\nThesis: the tracker ran between 30 % and 55 % only, its s.d. falling (roughly exponentially) as the light "
+      "rose, and failed when the scene was over-lit. Ours: the s.d. {} as the light rises, by a factor of {} from "
+      "{:g} % to {:g} %, where a sensor limited by shot noise alone (s.d. proportional to 1 / sqrt(grey level)) "
+      "would give {}; {} of the {} levels failed. ",
+      falls ? "falls at every step" : "does not fall at every step", num(1.0 / sd_ratio, 2), dim.lamp_percent,
+      bright.lamp_percent, num(1.0 / shot_ratio, 2), failed, report.illumination.size());
+  md += failed == 0
+            ? fmt::format("At {:g} % the rendered gravel has {} % of its pixels saturated and at {:g} % a mean of {} "
+                          "DN, so neither the over-lit nor the dim failure of the tank appears: the thesis's levels "
+                          "are input voltages of a transformer-driven lamp seen by a camera of unknown gain and "
+                          "exposure control, which the renderer's lamp level does not reproduce one to one.",
+                          bright.lamp_percent, num(1e2 * bright.saturated_fraction, 2), dim.lamp_percent,
+                          num(dim.mean_grey, 1))
+            : std::string("The levels that failed show fewer frames or features in the table.");
+  md += "\n\n";
   md += "![illumination](figures/ch5_illumination.png)\n\n";
 
   // T14
