@@ -1,4 +1,4 @@
-// seahold sweep SCENARIO|--preset NAME --grid key=start:stop:step ... [-j N] --out DIR
+// seahold sweep SCENARIO|--preset NAME --grid key=start:stop:step ... [-j N] --out DIR [--resume]
 #include <cstdio>
 #include <filesystem>
 
@@ -22,6 +22,7 @@ struct SweepArgs {
   std::vector<std::string> sets;
   int jobs = 2;
   std::string out;
+  bool resume = false;
 };
 
 void sweepCommand(const SweepArgs& a) {
@@ -33,6 +34,7 @@ void sweepCommand(const SweepArgs& a) {
   for (const auto& g : a.grid) spec.axes.push_back(experiments::parseGridAxis(g));
   spec.jobs = a.jobs;
   spec.stop = &stopRequested();
+  spec.resume = a.resume;
   prepareRunFolder(a.out);
   const auto result = experiments::runSweep(spec, a.out);
   std::printf("%s\n", result.brief.c_str());
@@ -50,6 +52,8 @@ void registerSweepCommand(CLI::App& app) {
   cmd->add_option("--set", args->sets, "Override a key of every run");
   cmd->add_option("-j,--jobs", args->jobs, "Parallel runs")->check(CLI::Range(1, 256));
   cmd->add_option("--out", args->out, "Output folder for results.csv and summary.json")->required();
+  cmd->add_flag("--resume", args->resume,
+                "Skip the runs already in DIR/results.csv (same grid), run the rest, write the union");
   cmd->callback([args] { sweepCommand(*args); });
 }
 
