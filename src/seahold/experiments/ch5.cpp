@@ -54,64 +54,100 @@ struct Sequence {
   double mean_grey = 0, saturated_fraction = 0;
 };
 
-Sequence runSequence(const scene::Renderer& renderer, const tracking::TrackerOptions& tracker_options,
-                     const scene::CameraTrajectory& trajectory, std::uint64_t noise_seed, int stop_below) {
+/// One tracker's record of a sequence.
+struct Run {
+  explicit Run(const tracking::TrackerOptions& options) : tracker(options) {}
+  tracking::Tracker tracker;
+  std::vector<std::optional<Vec3>> P_w;  ///< the truth: each feature's first-frame seabed point
+  std::vector<Vec2> previous;
   Sequence s;
+  bool running = true;
+};
+
+/// Renders the trajectory once and runs every tracker on the same frames; a tracker stops when
+/// fewer than stop_below features are left, the rendering when every tracker has stopped.
+std::vector<Sequence> runSequences(const scene::Renderer& renderer,
+                                   const std::vector<tracking::TrackerOptions>& tracker_options,
+                                   const scene::CameraTrajectory& trajectory, std::uint64_t noise_seed,
+                                   int stop_below) {
+  std::vector<Run> runs;
+  runs.reserve(tracker_options.size());
+  for (const auto& o : tracker_options) runs.emplace_back(o);
   Rng noise(noise_seed);
-  tracking::Tracker tracker(tracker_options);
   cv::Mat frame;
   const Pose wMc0 = trajectory.poseAt(0);
   renderer.render(wMc0, frame, &noise, 0.0);
-  s.mean_grey = cv::mean(frame)[0];
-  s.saturated_fraction = static_cast<double>(cv::countNonZero(frame >= 255)) / static_cast<double>(frame.total());
-  s.n_tracked.push_back(tracker.start(frame).n_tracked);
-  s.rms_error_px.push_back(0.0);
-  s.n_features = s.n_tracked.back();
-  // The truth: each feature's first-frame seabed point.
-  std::vector<std::optional<Vec3>> P_w;
-  for (const auto& f : tracker.features()) P_w.push_back(renderer.seabedPointAtPixel(wMc0, f.first_px));
-  std::vector<Vec2> previous(tracker.features().size());
+  const double mean_grey = cv::mean(frame)[0];
+  const double saturated = static_cast<double>(cv::countNonZero(frame >= 255)) / static_cast<double>(frame.total());
+  for (auto& r : runs) {
+    r.s.mean_grey = mean_grey;
+    r.s.saturated_fraction = saturated;
+    r.s.n_tracked.push_back(r.tracker.start(frame).n_tracked);
+    r.s.rms_error_px.push_back(0.0);
+    r.s.n_features = r.s.n_tracked.back();
+    for (const auto& f : r.tracker.features()) r.P_w.push_back(renderer.seabedPointAtPixel(wMc0, f.first_px));
+    r.previous.resize(r.tracker.features().size());
+  }
 
   for (int k = 1; k < trajectory.frames; ++k) {
-    if (stop_below > 0 && s.n_tracked.back() < stop_below) break;
-    for (std::size_t i = 0; i < previous.size(); ++i) previous[i] = tracker.features()[i].position_px;
+    bool any = false;
+    for (auto& r : runs) {
+      r.running = r.running && !(stop_below > 0 && r.s.n_tracked.back() < stop_below);
+      any = any || r.running;
+    }
+    if (!any) break;
     const Pose wMc = trajectory.poseAt(k);
     const auto t0 = Clock::now();
     renderer.render(wMc, frame, &noise, trajectory.timeAt(k));
-    const auto t1 = Clock::now();
-    const int n = tracker.track(frame).n_tracked;
-    const auto t2 = Clock::now();
-    s.render_s.push_back(std::chrono::duration<double>(t1 - t0).count());
-    s.track_s.push_back(std::chrono::duration<double>(t2 - t1).count());
-    s.n_tracked.push_back(n);
-    double e2 = 0.0;
-    int ne = 0;
-    for (std::size_t i = 0; i < previous.size(); ++i) {
-      const auto& f = tracker.features()[i];
-      if (!f.tracked()) continue;
-      const Vec2 d = f.position_px - previous[i];
-      s.sum_du += d.x();
-      s.sum_dv += d.y();
-      s.sum_du2 += d.x() * d.x();
-      s.sum_dv2 += d.y() * d.y();
-      s.sum_norm += d.norm();
-      ++s.samples;
-      if (!P_w[i]) continue;
-      const auto truth = renderer.project(wMc, *P_w[i]);
-      if (!truth) continue;
-      e2 += (f.position_px - *truth).squaredNorm();
-      ++ne;
+    const double render_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    for (auto& r : runs) {
+      if (!r.running) continue;
+      Sequence& s = r.s;
+      for (std::size_t i = 0; i < r.previous.size(); ++i) r.previous[i] = r.tracker.features()[i].position_px;
+      const auto t1 = Clock::now();
+      const int n = r.tracker.track(frame).n_tracked;
+      const auto t2 = Clock::now();
+      s.render_s.push_back(render_s);
+      s.track_s.push_back(std::chrono::duration<double>(t2 - t1).count());
+      s.n_tracked.push_back(n);
+      double e2 = 0.0;
+      int ne = 0;
+      for (std::size_t i = 0; i < r.previous.size(); ++i) {
+        const auto& f = r.tracker.features()[i];
+        if (!f.tracked()) continue;
+        const Vec2 d = f.position_px - r.previous[i];
+        s.sum_du += d.x();
+        s.sum_dv += d.y();
+        s.sum_du2 += d.x() * d.x();
+        s.sum_dv2 += d.y() * d.y();
+        s.sum_norm += d.norm();
+        ++s.samples;
+        if (!r.P_w[i]) continue;
+        const auto truth = renderer.project(wMc, *r.P_w[i]);
+        if (!truth) continue;
+        e2 += (f.position_px - *truth).squaredNorm();
+        ++ne;
+      }
+      s.sum_e2 += e2;
+      s.error_samples += ne;
+      s.rms_error_px.push_back(ne > 0 ? std::sqrt(e2 / ne) : 0.0);
     }
-    s.sum_e2 += e2;
-    s.error_samples += ne;
-    s.rms_error_px.push_back(ne > 0 ? std::sqrt(e2 / ne) : 0.0);
   }
-  for (const auto& f : tracker.features()) {
-    if (f.tracked()) continue;
-    if (f.reason == tracking::LossReason::left_image) ++s.lost_left_image;
-    else ++s.lost_tracking;
+  std::vector<Sequence> out;
+  for (auto& r : runs) {
+    for (const auto& f : r.tracker.features()) {
+      if (f.tracked()) continue;
+      if (f.reason == tracking::LossReason::left_image) ++r.s.lost_left_image;
+      else ++r.s.lost_tracking;
+    }
+    out.push_back(std::move(r.s));
   }
-  return s;
+  return out;
+}
+
+Sequence runSequence(const scene::Renderer& renderer, const tracking::TrackerOptions& tracker_options,
+                     const scene::CameraTrajectory& trajectory, std::uint64_t noise_seed, int stop_below) {
+  return std::move(runSequences(renderer, {tracker_options}, trajectory, noise_seed, stop_below).front());
 }
 
 double mean(const std::vector<double>& v) {
@@ -251,14 +287,18 @@ Ch5Report reproduceCh5(const Ch5Options& options) {
   std::vector<double> track3_s;
   {
     io::CsvWriter csv(csv_dir / "interframe.csv", {"levels", "speed_cm_s", "angle_deg", "frame", "t_s", "n_tracked"});
-    for (int levels : levels_set)
-      for (double v_cm : speeds_cm)
-        for (double a_deg : angles_deg) {
-          const double v = 1e-2 * v_cm;
-          const auto traj = trajectory(0.0, 0.0, v, a_deg * kDeg, motion_frames);
-          const Sequence s = runSequence(gravel, thesisTracker(13, levels), traj,
-                                         noiseSeed(options.seed, fmt::format("ch5/t2/{}/{}/{}", levels, v_cm, a_deg)),
-                                         kStopBelow);
+    std::vector<tracking::TrackerOptions> trackers;
+    for (int levels : levels_set) trackers.push_back(thesisTracker(13, levels));
+    for (double v_cm : speeds_cm)
+      for (double a_deg : angles_deg) {
+        const double v = 1e-2 * v_cm;
+        const auto traj = trajectory(0.0, 0.0, v, a_deg * kDeg, motion_frames);
+        const auto sequences = runSequences(gravel, trackers, traj,
+                                            noiseSeed(options.seed, fmt::format("ch5/t2/{}/{}", v_cm, a_deg)),
+                                            kStopBelow);
+        for (std::size_t j = 0; j < levels_set.size(); ++j) {
+          const int levels = levels_set[j];
+          const Sequence& s = sequences[j];
           Ch5MotionRun r;
           r.levels = levels;
           r.speed_m_s = v;
@@ -280,6 +320,7 @@ Ch5Report reproduceCh5(const Ch5Options& options) {
             csv.row(std::array<double, 6>{double(levels), v_cm, a_deg, double(k), traj.timeAt(k),
                                           double(s.n_tracked[static_cast<std::size_t>(k)])});
         }
+      }
     csv.close();
     io::CsvWriter sum(csv_dir / "interframe_summary.csv",
                       {"levels", "speed_cm_s", "angle_deg", "expected_displacement_px", "measured_displacement_px",
@@ -296,27 +337,46 @@ Ch5Report reproduceCh5(const Ch5Options& options) {
   const std::vector<int> windows = {9, 13, 17, 21, 25};
   const std::vector<double> slow_cm = {0.3, 0.5};
   const int window_frames = quick ? 50 : 200;
+  const int window_repeats = quick ? 1 : 3;  // noise streams, for the spread of the RMS error
   {
-    io::CsvWriter csv(csv_dir / "window_size.csv", {"speed_cm_s", "window_px", "frame", "t_s", "n_tracked", "rms_error_px"});
+    io::CsvWriter csv(csv_dir / "window_size.csv",
+                      {"speed_cm_s", "window_px", "frame", "t_s", "n_tracked", "rms_error_px"});
     for (double v_cm : slow_cm) {
       const std::size_t first = report.windows.size();
-      for (int w : windows) {
-        const auto traj = trajectory(0.0, 0.0, 1e-2 * v_cm, 45.0 * kDeg, window_frames);
-        const Sequence s = runSequence(gravel, thesisTracker(w, 1), traj,
-                                       noiseSeed(options.seed, fmt::format("ch5/t3/{}/{}", v_cm, w)), kStopBelow);
-        Ch5WindowRun r;
-        r.window = w;
-        r.speed_m_s = 1e-2 * v_cm;
-        r.n_final = s.n_tracked.back();
-        for (std::size_t k = 1; k < s.n_tracked.size(); ++k) r.integral += s.n_tracked[k];  // (5.8), k >= 1
-        r.rms_error_px = s.error_samples > 0 ? std::sqrt(s.sum_e2 / static_cast<double>(s.error_samples)) : 0.0;
-        r.final_rms_error_px = s.rms_error_px.back();
-        r.lost_left_image = s.lost_left_image;
-        r.lost_tracking = s.lost_tracking;
-        report.windows.push_back(r);
-        for (std::size_t k = 0; k < s.n_tracked.size(); ++k)
-          csv.row(std::array<double, 6>{v_cm, double(w), double(k), traj.timeAt(static_cast<int>(k)),
-                                        double(s.n_tracked[k]), s.rms_error_px[k]});
+      std::vector<tracking::TrackerOptions> trackers;
+      for (int w : windows) trackers.push_back(thesisTracker(w, 1));
+      const auto traj = trajectory(0.0, 0.0, 1e-2 * v_cm, 45.0 * kDeg, window_frames);
+      for (int rep = 0; rep < window_repeats; ++rep) {
+        const auto sequences = runSequences(gravel, trackers, traj,
+                                            noiseSeed(options.seed, fmt::format("ch5/t3/{}/{}", v_cm, rep)), kStopBelow);
+        for (std::size_t j = 0; j < windows.size(); ++j) {
+          const Sequence& s = sequences[j];
+          const double rms = s.error_samples > 0 ? std::sqrt(s.sum_e2 / static_cast<double>(s.error_samples)) : 0.0;
+          if (rep > 0) {
+            Ch5WindowRun& r = report.windows[first + j];
+            r.rms_error_px += rms / window_repeats;
+            r.rms_error_min_px = std::min(r.rms_error_min_px, rms);
+            r.rms_error_max_px = std::max(r.rms_error_max_px, rms);
+            continue;
+          }
+          // Counts, (5.8) and the per-frame record from the first noise stream.
+          const int w = windows[j];
+          Ch5WindowRun r;
+          r.window = w;
+          r.speed_m_s = 1e-2 * v_cm;
+          r.repeats = window_repeats;
+          r.n_final = s.n_tracked.back();
+          for (std::size_t k = 1; k < s.n_tracked.size(); ++k) r.integral += s.n_tracked[k];  // (5.8), k >= 1
+          r.rms_error_px = rms / window_repeats;
+          r.rms_error_min_px = r.rms_error_max_px = rms;
+          r.final_rms_error_px = s.rms_error_px.back();
+          r.lost_left_image = s.lost_left_image;
+          r.lost_tracking = s.lost_tracking;
+          report.windows.push_back(r);
+          for (std::size_t k = 0; k < s.n_tracked.size(); ++k)
+            csv.row(std::array<double, 6>{v_cm, double(w), double(k), traj.timeAt(static_cast<int>(k)),
+                                          double(s.n_tracked[k]), s.rms_error_px[k]});
+        }
       }
       double M = 0.0;
       for (std::size_t i = first; i < report.windows.size(); ++i) M = std::max(M, report.windows[i].integral);
@@ -326,11 +386,12 @@ Ch5Report reproduceCh5(const Ch5Options& options) {
     csv.close();
     io::CsvWriter sum(csv_dir / "window_size_summary.csv",
                       {"speed_cm_s", "window_px", "n_final", "lost_left_image", "lost_tracking", "integral_normalised",
-                       "rms_error_px", "final_rms_error_px"});
+                       "final_rms_error_px", "repeats", "rms_error_px", "rms_error_min_px", "rms_error_max_px"});
     for (const auto& r : report.windows)
-      sum.row(std::array<double, 8>{1e2 * r.speed_m_s, double(r.window), double(r.n_final), double(r.lost_left_image),
-                                    double(r.lost_tracking), r.integral_normalised, r.rms_error_px,
-                                    r.final_rms_error_px});
+      sum.row(std::array<double, 11>{1e2 * r.speed_m_s, double(r.window), double(r.n_final),
+                                     double(r.lost_left_image), double(r.lost_tracking), r.integral_normalised,
+                                     r.final_rms_error_px, double(r.repeats), r.rms_error_px, r.rms_error_min_px,
+                                     r.rms_error_max_px});
     sum.close();
   }
 
@@ -519,14 +580,22 @@ Ch5Report reproduceCh5(const Ch5Options& options) {
       "Back and forth along 45 deg at 0.3 and 0.5 cm/s, {} frames ({:g} s). N: the integral (5.8) at the last "
       "frame, normalised by the largest of the five windows; RMS error: tracked position against the truth "
       "(the first-frame seabed point of each feature projected into each frame) over every tracked feature "
-      "and frame.\n\n",
-      window_frames, window_frames / kFrameRateHz);
+      "and frame{}. The five windows track the same rendered frames.\n\n",
+      window_frames, window_frames / kFrameRateHz,
+      window_repeats > 1 ? fmt::format(", mean (range) over {} sensor-noise streams; counts and (5.8) from the first",
+                                       window_repeats)
+                         : std::string());
   md += "| window (px) | kept (left image / tracking), 0.3 cm/s | N (5.8), 0.3 | RMS error 0.3 (px) | "
         "kept (left image / tracking), 0.5 cm/s | N (5.8), 0.5 | RMS error 0.5 (px) |\n|---|---|---|---|---|---|---|\n";
   const auto windowRun = [&](double v_cm, int w) -> const Ch5WindowRun& {
     for (const auto& r : report.windows)
       if (r.window == w && std::abs(1e2 * r.speed_m_s - v_cm) < 1e-9) return r;
     return report.windows.front();
+  };
+  const auto rmsCell = [](const Ch5WindowRun& r) {
+    return r.repeats > 1 ? fmt::format("{} ({}-{})", num(r.rms_error_px, 3), num(r.rms_error_min_px, 3),
+                                       num(r.rms_error_max_px, 3))
+                         : num(r.rms_error_px, 3);
   };
   int window_tracking_losses = 0, window_losses = 0;
   for (int w : windows) {
@@ -535,34 +604,40 @@ Ch5Report reproduceCh5(const Ch5Options& options) {
     window_tracking_losses += a.lost_tracking + b.lost_tracking;
     window_losses += a.lost_tracking + b.lost_tracking + a.lost_left_image + b.lost_left_image;
     md += fmt::format("| {0} x {0} | {1} ({2} / {3}) | {4} | {5} | {6} ({7} / {8}) | {9} | {10} |\n", w, a.n_final,
-                      a.lost_left_image, a.lost_tracking, num(a.integral_normalised, 3), num(a.rms_error_px, 3),
-                      b.n_final, b.lost_left_image, b.lost_tracking, num(b.integral_normalised, 3),
-                      num(b.rms_error_px, 3));
+                      a.lost_left_image, a.lost_tracking, num(a.integral_normalised, 3), rmsCell(a), b.n_final,
+                      b.lost_left_image, b.lost_tracking, num(b.integral_normalised, 3), rmsCell(b));
   }
   md += "\n| speed | thesis best (figs. 5.9-5.12) | ours, best by (5.8) | ours, lowest RMS error |\n|---|---|---|---|\n";
   bool interior_best = true;
   for (double v_cm : slow_cm) {
-    int best_e = 0;
-    double n_max = -1.0, e_min = 1e9;
-    for (int w : windows) {
-      const auto& r = windowRun(v_cm, w);
-      n_max = std::max(n_max, r.integral_normalised);
-      if (r.rms_error_px < e_min) {
-        e_min = r.rms_error_px;
-        best_e = w;
-      }
+    std::vector<int> by_error = windows;
+    std::sort(by_error.begin(), by_error.end(), [&](int x, int y) {
+      return windowRun(v_cm, x).rms_error_px < windowRun(v_cm, y).rms_error_px;
+    });
+    const int best_e = by_error[0];
+    const double e_min = windowRun(v_cm, best_e).rms_error_px;
+    double n_max = -1.0;
+    for (int w : windows) n_max = std::max(n_max, windowRun(v_cm, w).integral_normalised);
+    std::string clear;
+    if (window_repeats > 1) {
+      const auto& best = windowRun(v_cm, by_error[0]);
+      const auto& next = windowRun(v_cm, by_error[1]);
+      clear = best.rms_error_max_px < next.rms_error_min_px
+                  ? fmt::format("; its range is clear of the next, {0} x {0}", next.window)
+                  : fmt::format("; its range overlaps that of the next, {0} x {0}", next.window);
     }
     std::vector<int> best_n;
     for (int w : windows)
       if (windowRun(v_cm, w).integral_normalised >= n_max - 1e-12) best_n.push_back(w);
     if (best_e == windows.front() || best_e == windows.back()) interior_best = false;
-    md += fmt::format("| {:g} cm/s | {} | {} | {} x {} ({} px) |\n", v_cm, v_cm < 0.4 ? "21 x 21" : "17 x 17",
+    md += fmt::format("| {:g} cm/s | {} | {} | {} x {} ({} px{}) |\n", v_cm, v_cm < 0.4 ? "21 x 21" : "17 x 17",
                       best_n.size() > 1 ? fmt::format("tie: {}", fmt::join(best_n, ", "))
                                         : fmt::format("{0} x {0}", best_n.front()),
-                      best_e, best_e, num(e_min, 3));
+                      best_e, best_e, num(e_min, 3), clear);
   }
   md += fmt::format(
-      "\nAt 0.4 and 0.7 px a frame, {} of the {} features lost over the ten runs were lost to tracking, the "
+      "\nAt 0.4 and 0.7 px a frame, {} of the {} features lost over the ten runs of the first noise stream were "
+      "lost to tracking, the "
       "others left the image, which depends on where each window size selects its features: the count and (5.8) "
       "give a weak ranking, as the thesis itself concluded (the influence of the "
       "window was \"not quantifiable\" from its two experiments, in a tank clouded by dust). The error against "

@@ -59,7 +59,9 @@ struct Ch5WindowRun {
   int n_final = 0;
   double integral = 0.0;             ///< sum_k n(k); (5.8) divides it by the largest of the set
   double integral_normalised = 0.0;  ///< (5.8) at the last frame
-  double rms_error_px = 0.0;         ///< over every tracked feature and frame
+  int repeats = 1;                   ///< noise streams run; counts, (5.8) and final error from the first
+  double rms_error_px = 0.0;         ///< over every tracked feature and frame, mean over the noise streams
+  double rms_error_min_px = 0.0, rms_error_max_px = 0.0;  ///< its range over the noise streams
   double final_rms_error_px = 0.0;   ///< over the features tracked in the last frame
   int lost_left_image = 0, lost_tracking = 0;
 };
