@@ -673,8 +673,9 @@ Ch5Report reproduceCh5(const Ch5Options& options) {
   }
   md += fmt::format(
       "\nLargest |mean|: {} px (thesis: up to 4.3e-3, typically 1e-4); s.d. {} to {} px (thesis 0.054 to "
-      "0.131). The mean is as unbiased as in the tank. {}\n\n",
+      "0.131). {} {}\n\n",
       sci(max_mean), num(sd_lo, 4), num(sd_hi, 4),
+      max_mean <= 4.3e-3 ? "The mean is within the tank's bound: no bias." : "The mean exceeds the tank's largest.",
       sd_hi < 0.054
           ? "The s.d. is smaller than the tank's: the renderer models shot and read noise and 8-bit rounding of a "
             "still scene only, while the tank had a camera on a pole that could vibrate (5.3.1), analogue video "
@@ -725,14 +726,17 @@ Ch5Report reproduceCh5(const Ch5Options& options) {
   // T14
   md += "### Computing time (T14)\n\n";
   md += "| | per frame (ms) | thesis |\n|---|---|---|\n";
-  md += fmt::format("| track, 1 level, 13 x 13, 20 features, 512 x 512 (mean / median / max of {} frames) | {} / {} / {} | "
-                    "180-200 ms (grabbing, tracking, control) |\n",
+  md += fmt::format("| track, 1 level, 13 x 13, 20 features, 512 x 512 (mean / median / max of {} frames) | "
+                    "{} / {} / {} | 180 ms average processing of an image (7.4), 200 ms on 512 x 512 (5.4) |\n",
                     tm.frames, num(tm.track_ms_mean, 3), num(tm.track_ms_median, 3), num(tm.track_ms_max, 3));
   if (!track3_s.empty()) md += fmt::format("| track, 3 levels (moving runs) | {} | - |\n", num(tm.track3_ms_mean, 3));
   md += fmt::format("| render one frame (for scale) | {} | - |\n", num(tm.render_ms_mean, 2));
-  md += "\nThe thesis's figure is a whole cycle of a circa-2000 PC with frame grabbing on a non-real-time system; "
-        "ours is the tracker alone on frames already in memory, on a current CPU. The 5 Hz cap of the loop does "
-        "not come from the tracker here.\n\n";
+  md += fmt::format(
+      "\nThe thesis's figure is the processing of an image on a circa-2000 PC; ours is the tracker alone on frames "
+      "already in memory, on a current CPU, about {:.0f} times faster on the median. The maximum reflects the "
+      "scheduling of a non-real-time operating system (the thesis's footnote 5) as much as the tracker. The 5 Hz "
+      "rate of the loop does not come from the tracker here.\n\n",
+      180.0 / std::max(tm.track_ms_median, 1e-9));
   md += "Figures: `scripts/plot_ch5.py " + options.out_dir.string() + "` from the CSV files in `" + csv_dir.string() + "`.\n";
   report.markdown = md;
   io::writeFileAtomically(options.out_dir / "reproduction-ch5.md", md);
