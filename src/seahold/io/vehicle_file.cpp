@@ -32,7 +32,8 @@ class Reader {
 
   void allowOnly(const std::set<std::string>& keys) const {
     for (const auto& kv : root_) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(text(kv.first), text(kv.second), "a plain key name (not a list or a map)");
+      const std::string key = kv.first.Scalar();
       if (!keys.count(key)) {
         std::string list;
         for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;

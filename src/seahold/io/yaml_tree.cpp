@@ -20,6 +20,11 @@ bool isIndex(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
+/// An index part's value; one too long for size_t is clamped (it is out of range anyway).
+std::size_t indexValue(const std::string& s) {
+  return s.size() > 18 ? static_cast<std::size_t>(-1) : static_cast<std::size_t>(std::stoull(s));
+}
+
 std::string join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
 }
@@ -40,6 +45,12 @@ std::string text(const YAML::Node& n) {
   e.SetSeqFormat(YAML::Flow);
   e << n;
   return e.c_str();
+}
+
+/// A map key as text; a key that is a list or a map (`[a]: 1`, `? {a: 1}`) is refused.
+std::string keyText(const YAML::Node& key, const std::string& source, const std::string& prefix) {
+  if (!key.IsScalar()) throw InputError(source, prefix, text(key), "a plain key name (not a list or a map)");
+  return key.Scalar();
 }
 
 }  // namespace
@@ -71,7 +82,7 @@ void checkAgainstSchema(const YAML::Node& overlay, const YAML::Node& schema, con
                         const std::string& prefix) {
   if (!overlay.IsMap()) throw InputError(source, prefix, text(overlay), "a map of keys");
   for (const auto& kv : overlay) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyText(kv.first, source, prefix);
     const std::string path = join(prefix, key);
     const YAML::Node expected = schema[key];
     if (!expected.IsDefined()) {
@@ -96,7 +107,7 @@ void mergeLayer(LayeredYaml& into, const YAML::Node& overlay, const std::string&
                 const std::string& prefix) {
   YAML::Node target = prefix.empty() ? into.root : lookup(into.root, prefix);
   for (const auto& kv : overlay) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyText(kv.first, source, prefix);
     const std::string path = join(prefix, key);
     if (kv.second.IsMap() && target[key].IsMap()) {
       mergeLayer(into, kv.second, source, path);
@@ -132,7 +143,7 @@ void applySet(LayeredYaml& into, const std::string& expression, const YAML::Node
     if (isIndex(part)) {
       if (!node.IsSequence())
         throw InputError("--set", key, part, "an index only into a list (" + path + " is " + shapeName(node) + ")");
-      const std::size_t idx = std::stoul(part);
+      const std::size_t idx = indexValue(part);
       if (idx >= node.size())
         throw InputError("--set", key, part, "an index below " + std::to_string(node.size()) + " for " + path);
       path = join(path, part);
@@ -174,7 +185,7 @@ YAML::Node lookup(const YAML::Node& root, const std::string& dotted) {
   YAML::Node node = root;
   for (const auto& part : split(dotted)) {
     if (isIndex(part) && node.IsSequence()) {
-      const std::size_t idx = std::stoul(part);
+      const std::size_t idx = indexValue(part);
       if (idx >= node.size()) return YAML::Node(YAML::NodeType::Undefined);
       node.reset(node[idx]);
     } else if (node.IsMap()) {

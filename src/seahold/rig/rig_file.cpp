@@ -29,7 +29,9 @@ class Reader {
 
   void allowOnly(const YAML::Node& map, const std::string& prefix, const std::set<std::string>& keys) const {
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar())
+        fail(prefix + text(kv.first), text(kv.second), "a plain key name (not a list or a map)");
+      const std::string key = kv.first.Scalar();
       if (!keys.count(key)) {
         std::string list;
         for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
