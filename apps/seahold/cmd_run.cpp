@@ -17,7 +17,7 @@ namespace seahold::app {
 
 namespace {
 
-constexpr const char* kDefaultPreset = "ch6-run1";
+constexpr const char* kDefaultPreset = "angus-2.5d-images";
 
 struct RunArgs {
   std::string scenario_file;

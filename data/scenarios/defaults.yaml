@@ -6,6 +6,31 @@ description: "ANGUS 003, 2 1/2 D servoing on five ideal points, current (-0.2, -
 preset: null                 # the preset this scenario builds on (a name from data/scenarios)
 vehicle: angus003            # a name from data/vehicles or a path to a vehicle file
 camera: table5.1             # a name from data/cameras or a path to a camera file
+plant: vehicle               # vehicle: the model alone | rig: the model carried by the emulated Cartesian rig (ch. 3)
+rig:
+  file: portal               # a name from data/rigs or a path to a rig file
+  jitter: false              # control-period jitter of the rig's file (R2.4: mean 213 ms, s.d. 115 ms)
+sensor: points               # points: ideal projection of target.points (ch. 6) | images: rendered seabed + tracker
+seabed:                      # the rendered scene (sensor: images)
+  type: gravel               # gravel | concrete_bottom | concrete_block | hose_pipe | image
+  seed: 7
+  distance: 3.0              # m below the camera at the start
+  slope_deg: 0.0
+  lamp_percent: 50.0         # the 150 W lamp's level (ch. 5)
+  exposure_gain: 1.0         # sensor gain relative to the 1.1 m set-up (the camera's automatic exposure, app. B)
+  sensor_noise: true         # shot + read noise and 8-bit quantisation
+  marine_snow: false
+  texture_image: ""          # type image: a greyscale picture (default data/textures/gravel.png)
+  texture_size: 0.6          # type image: ground size of the picture's side, m
+  clear_half_width: 0.0      # > 0: the texture is erased (flat mean albedo) where |y| < this, m: a bottom
+                             # textured only near the image's sway-wise edges (the ch. 7 failure, 7.3.3)
+tracker:                     # the feature tracker (sensor: images)
+  features: 20
+  window: 21
+  levels: 1
+  x84: true
+  photometric: false
+video: false                 # write camera.mp4 with tracked, desired and lost features (sensor: images)
 image:
   bounded: false             # false: infinite image plane (the thesis's ch. 6 simulations)
   margin_px: 0               # a point this close to the border counts as out of view
@@ -19,7 +44,9 @@ initial:
   eta: [0, 0, 0, 0, 0, 0]    # x y z (m), roll pitch yaw (deg)
   nu: [0, 0, 0, 0, 0, 0]     # u v w (m/s), p q r (deg/s)
 control:
-  scheme: 2.5d               # 2.5d | 2.5d-tilt-compensated | 2.5d-full
+  # 2.5d | 2.5d-tilt-compensated | 2.5d-full (6.19) | 2d-cog (7.6) | gt-pid (7.1) | ibvs (1.9)
+  # The 2-D schemes use the first two entries of Kp, Kd, Ki (surge x, sway y).
+  scheme: 2.5d
   Ts: 0.2                    # control period, s (R5.6)
   delay: 1                   # periods from image to command (A13)
   lambda: 1.0                # (6.26), A2
@@ -27,6 +54,7 @@ control:
   Kd: [6.0, 6.0, 1.2, 0.0, 0.0, 3.0]
   Ki: [0.1, 0.2, 0.02, 0.0, 0.0, 0.01]
   dstar: 3.0                 # the law's estimate of the desired plane distance d*, m
+  Zg_star: 1.1               # 2d-cog: depth of the features' centre of gravity at the start (7.7), m
   controlled_point: 0        # index of the target point used in the task (6.14)
   saturation: true           # thruster saturation to [-1, 1] (A1)
   integral_limit: null       # optional clamp on |integral of e| per component (anti-windup)

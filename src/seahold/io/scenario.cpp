@@ -17,6 +17,9 @@ std::string toString(Scheme s) {
     case Scheme::TwoHalfD: return "2.5d";
     case Scheme::TwoHalfDTiltCompensated: return "2.5d-tilt-compensated";
     case Scheme::TwoHalfDFull: return "2.5d-full";
+    case Scheme::Cog2D: return "2d-cog";
+    case Scheme::GroundTruthPid: return "gt-pid";
+    case Scheme::ImageBased: return "ibvs";
   }
   return "?";
 }
@@ -131,9 +134,10 @@ void applyWithPresets(LayeredYaml& tree, const fs::path& file, const YAML::Node&
 
 Scheme parseScheme(const Reader& r) {
   const std::string s = r.text("control.scheme");
-  for (Scheme c : {Scheme::TwoHalfD, Scheme::TwoHalfDTiltCompensated, Scheme::TwoHalfDFull})
+  for (Scheme c : {Scheme::TwoHalfD, Scheme::TwoHalfDTiltCompensated, Scheme::TwoHalfDFull, Scheme::Cog2D,
+                   Scheme::GroundTruthPid, Scheme::ImageBased})
     if (toString(c) == s) return c;
-  r.fail("control.scheme", s, "one of 2.5d, 2.5d-tilt-compensated, 2.5d-full");
+  r.fail("control.scheme", s, "one of 2.5d, 2.5d-tilt-compensated, 2.5d-full, 2d-cog, gt-pid, ibvs");
 }
 
 std::vector<Vec3> parsePoints(const Reader& r) {
@@ -213,6 +217,43 @@ Scenario loadScenario(const ScenarioRequest& request) {
   sc.vehicle_file = resolveDataFile("vehicles", r.text("vehicle"), "vehicle", r.originOf("vehicle"));
   sc.camera_file = resolveDataFile("cameras", r.text("camera"), "camera", r.originOf("camera"));
   sc.camera = loadCameraFile(sc.camera_file);
+  const std::string plant = r.text("plant");
+  if (plant == "vehicle") sc.plant = Plant::Vehicle;
+  else if (plant == "rig") sc.plant = Plant::Rig;
+  else r.fail("plant", plant, "vehicle or rig");
+  sc.rig_file = resolveDataFile("rigs", r.text("rig.file"), "rig.file", r.originOf("rig.file"));
+  sc.rig_jitter = r.boolean("rig.jitter");
+  const std::string sensor = r.text("sensor");
+  if (sensor == "points") sc.sensor = Sensor::Points;
+  else if (sensor == "images") sc.sensor = Sensor::Images;
+  else r.fail("sensor", sensor, "points or images");
+  SeabedConfig& sb = sc.seabed;
+  sb.type = r.text("seabed.type");
+  if (!std::set<std::string>{"gravel", "concrete_bottom", "concrete_block", "hose_pipe", "image"}.count(sb.type))
+    r.fail("seabed.type", sb.type, "gravel, concrete_bottom, concrete_block, hose_pipe or image");
+  sb.seed = static_cast<std::uint64_t>(r.integer("seabed.seed", 0, 1L << 53));
+  sb.distance = r.positive("seabed.distance");
+  sb.slope_deg = r.number("seabed.slope_deg");
+  if (sb.slope_deg < 0 || sb.slope_deg > 80) r.fail("seabed.slope_deg", std::to_string(sb.slope_deg), "an angle in [0, 80] degrees");
+  sb.lamp_percent = r.nonNegative("seabed.lamp_percent");
+  if (sb.lamp_percent > 100) r.fail("seabed.lamp_percent", std::to_string(sb.lamp_percent), "a level in [0, 100] %");
+  sb.exposure_gain = r.positive("seabed.exposure_gain");
+  sb.sensor_noise = r.boolean("seabed.sensor_noise");
+  sb.marine_snow = r.boolean("seabed.marine_snow");
+  const std::string tex = r.text("seabed.texture_image");
+  sb.texture_image = tex.empty() ? dataDir() / "textures" / "gravel.png" : fs::path(tex);
+  if (sb.type == "image" && !fs::is_regular_file(sb.texture_image))
+    r.fail("seabed.texture_image", sb.texture_image.string(), "an existing image file");
+  sb.texture_size = r.positive("seabed.texture_size");
+  sb.clear_half_width = r.nonNegative("seabed.clear_half_width");
+  TrackerConfig& tk = sc.tracker;
+  tk.features = static_cast<int>(r.integer("tracker.features", 4, 1000));
+  tk.window = static_cast<int>(r.integer("tracker.window", 7, 25));
+  if (tk.window % 2 == 0) r.fail("tracker.window", std::to_string(tk.window), "an odd window size in [7, 25]");
+  tk.levels = static_cast<int>(r.integer("tracker.levels", 1, 6));
+  tk.x84 = r.boolean("tracker.x84");
+  tk.photometric = r.boolean("tracker.photometric");
+  sc.video = r.boolean("video");
   sc.image_bounded = r.boolean("image.bounded");
   sc.image_margin_px = r.nonNegative("image.margin_px");
 
@@ -240,6 +281,7 @@ Scenario loadScenario(const ScenarioRequest& request) {
   checkGains(r, "control.Kd", c.Kd);
   checkGains(r, "control.Ki", c.Ki);
   c.dstar = r.positive("control.dstar");
+  c.Zg_star = r.positive("control.Zg_star");
   c.controlled_point =
       static_cast<int>(r.integer("control.controlled_point", 0, static_cast<long>(sc.target_points.size()) - 1));
   c.saturation = r.boolean("control.saturation");
@@ -260,6 +302,9 @@ Scenario loadScenario(const ScenarioRequest& request) {
   sc.hold_radius = r.positive("hold_radius");
   sc.settle_window = r.positive("settle_window");
   sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1L << 53)));
+
+  if (c.scheme == Scheme::GroundTruthPid && sc.plant == Plant::Rig)
+    r.fail("control.scheme", "gt-pid", "the vehicle plant: the ground-truth PID of (7.1) runs on the model alone");
 
   // Geometry of the target: every point in front of the camera at the start.
   for (std::size_t i = 0; i < sc.target_points.size(); ++i)

@@ -21,7 +21,13 @@ enum class Scheme {
   TwoHalfD,                ///< "2.5d": the thesis's reduced 2 1/2 D law (6.26)
   TwoHalfDTiltCompensated, ///< "2.5d-tilt-compensated": A9's virtual level camera + ln det H heave
   TwoHalfDFull,            ///< "2.5d-full": the 6-d.o.f. proportional law (6.19)-(6.21), roll/pitch dropped
+  Cog2D,                   ///< "2d-cog": chapter 7's centre-of-gravity law (7.6)/(7.7), restoring sign (A10)
+  GroundTruthPid,          ///< "gt-pid": the ground-truth PID (7.1) on true position and velocity (A10)
+  ImageBased,              ///< "ibvs": the image-based point law (1.9)/(7.4)
 };
+
+enum class Plant { Vehicle, Rig };
+enum class Sensor { Points, Images };
 std::string toString(Scheme s);
 
 enum class Estimator { Dlt, Ransac };
@@ -33,6 +39,7 @@ struct ControlConfig {
   double lambda = 1.0;
   Vec6 Kp = Vec6::Zero(), Kd = Vec6::Zero(), Ki = Vec6::Zero();
   double dstar = 3.0;
+  double Zg_star = 1.1;
   int controlled_point = 0;
   bool saturation = true;
   std::optional<double> integral_limit;
@@ -45,12 +52,42 @@ struct NoiseConfig {
   bool quantise_px = false;
 };
 
+/// The rendered scene and the tracker (sensor: images).
+struct SeabedConfig {
+  std::string type = "gravel";
+  std::uint64_t seed = 7;
+  double distance = 3.0;
+  double slope_deg = 0.0;
+  double lamp_percent = 50.0;
+  double exposure_gain = 1.0;
+  bool sensor_noise = true;
+  bool marine_snow = false;
+  std::filesystem::path texture_image;
+  double texture_size = 0.6;
+  double clear_half_width = 0.0;
+};
+
+struct TrackerConfig {
+  int features = 20;
+  int window = 21;
+  int levels = 1;
+  bool x84 = true;
+  bool photometric = false;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
   std::filesystem::path vehicle_file;
   std::filesystem::path camera_file;
   camera::Intrinsics camera;
+  Plant plant = Plant::Vehicle;
+  std::filesystem::path rig_file;
+  bool rig_jitter = false;
+  Sensor sensor = Sensor::Points;
+  SeabedConfig seabed;
+  TrackerConfig tracker;
+  bool video = false;
   bool image_bounded = false;
   double image_margin_px = 0.0;
   std::vector<Vec3> target_points;  ///< in the desired camera frame, m

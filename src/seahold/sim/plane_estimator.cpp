@@ -14,14 +14,12 @@ using geometry::GeometryFailure;
 PlaneEstimator::PlaneEstimator(PlaneEstimatorOptions options) : options_(options), prior_n_d_(options.n_star) {}
 
 geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
-                                                         std::size_t controlled, Rng& rng) {
+                                                         const Vec2& m_star_ctrl, const std::optional<Vec2>& m_ctrl,
+                                                         Rng& rng) {
   PlaneEstimate out;
   if (options_.robust) {
     auto fit = geometry::fitHomographyRobust(m_d, m_c, rng);
     if (!fit) return geometry::Result<PlaneEstimate>::failed(fit.failure(), fit.message());
-    if (!fit->inlier[controlled])
-      return geometry::Result<PlaneEstimate>::failed(GeometryFailure::TooFewInliers,
-                                                     "the controlled point is an outlier of the homography");
     out.H = fit->H;
     out.num_inliers = fit->num_inliers;
   } else {
@@ -29,6 +27,10 @@ geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>
     if (!fit) return geometry::Result<PlaneEstimate>::failed(fit.failure(), fit.message());
     out.H = fit->H;
     out.num_inliers = static_cast<int>(m_d.size());
+  }
+  if (!options_.decompose) {
+    out.measurement.det_H = out.H.determinant();
+    return out;
   }
   const auto tsai = geometry::decomposeHomographyTsai(out.H);
   if (!tsai.ok()) return geometry::Result<PlaneEstimate>::failed(tsai.failure, tsai.message);
@@ -46,8 +48,8 @@ geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>
   if (!motion)
     return geometry::Result<PlaneEstimate>::failed(GeometryFailure::NoValidSolution,
                                                    "no decomposition puts every point in front of both cameras");
-  const Vec2& md = m_d[controlled];
-  const Vec2& mc = m_c[controlled];
+  const Vec2& md = m_star_ctrl;
+  const Vec2 mc = m_ctrl ? *m_ctrl : geometry::transferPoint(out.H, m_star_ctrl);
   const auto ratio = geometry::depthRatio(out.H, motion->cRd, motion->n_d, md, mc);
   if (!ratio)
     return geometry::Result<PlaneEstimate>::failed(GeometryFailure::SingularMatrix,

@@ -4,6 +4,7 @@
 // 2 1/2 D measurement of a controlled point: cRd, n_d, det H = d_c/d*, Z/Z* (6.6).
 // The normal chosen among Tsai's candidates is the one closest to the previous estimate (n* at
 // the start), A11.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ namespace seahold::sim {
 struct PlaneEstimatorOptions {
   bool robust = false;       ///< RANSAC instead of plain DLT (R3.6)
   Vec3 n_star = Vec3::UnitZ();  ///< prior normal at the start
+  bool decompose = true;     ///< false: the homography and det H only (the 2-D laws need no more)
 };
 
 struct PlaneEstimate {
@@ -28,10 +30,12 @@ struct PlaneEstimate {
 class PlaneEstimator {
  public:
   explicit PlaneEstimator(PlaneEstimatorOptions options);
-  /// m_d, m_c: corresponding normalised points; controlled: index of the controlled point in
-  /// them. Fails (with the geometry module's reason) for a degenerate or too small set.
+  /// m_d, m_c: corresponding normalised points. The controlled point is m_star_ctrl in the
+  /// desired image and m_ctrl now; without m_ctrl it is the homography's transfer of m_star_ctrl
+  /// (used with tracked features, where any one feature may be lost). Fails (with the geometry
+  /// module's reason) for a degenerate or too small set.
   geometry::Result<PlaneEstimate> estimate(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
-                                           std::size_t controlled, Rng& rng);
+                                           const Vec2& m_star_ctrl, const std::optional<Vec2>& m_ctrl, Rng& rng);
   void reset() { prior_n_d_ = options_.n_star; }
 
  private:

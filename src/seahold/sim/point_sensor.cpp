@@ -15,7 +15,7 @@ PointSensor::PointSensor(camera::Intrinsics K, std::vector<Vec3> points_W, Point
   obs_.visible.resize(points_W_.size());
 }
 
-const PointObservation& PointSensor::observe(const Pose& wMc, Rng& rng) {
+const Correspondences& PointSensor::observe(const Pose& wMc, Rng& rng) {
   const Pose cMw = wMc.inverse();
   const double sigma_m = options_.sigma_pix * options_.noise_depth_m / kNoiseFocalPx;
   auto draw = [&] {  // (6.31)
@@ -38,6 +38,16 @@ const PointObservation& PointSensor::observe(const Pose& wMc, Rng& rng) {
     obs_.visible[i] = 1;
     ++obs_.num_visible;
   }
+  if (!have_desired_) {
+    obs_.m_star = obs_.m;
+    obs_.pixel_star = obs_.pixel;
+    desired_visible_ = obs_.visible;
+    have_desired_ = true;
+  }
+  for (std::size_t i = 0; i < points_W_.size(); ++i)  // a point never seen at the start has no m*
+    if (obs_.visible[i] && !desired_visible_[i]) obs_.visible[i] = 0, --obs_.num_visible;
+  for (std::size_t i = 0; i < points_W_.size(); ++i)
+    if (!obs_.visible[i]) obs_.pixel[i] = obs_.pixel_star[i];
   return obs_;
 }
 

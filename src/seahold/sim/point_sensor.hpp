@@ -11,6 +11,7 @@
 #include "seahold/camera/pinhole.hpp"
 #include "seahold/core/pose.hpp"
 #include "seahold/core/random.hpp"
+#include "seahold/sim/correspondences.hpp"
 
 namespace seahold::sim {
 
@@ -23,18 +24,13 @@ struct PointSensorOptions {
   bool quantise_px = false;
 };
 
-struct PointObservation {
-  std::vector<Vec2> m;      ///< normalised co-ordinates (valid where visible)
-  std::vector<Vec2> pixel;  ///< pixel co-ordinates (valid where visible)
-  std::vector<char> visible;
-  int num_visible = 0;
-};
 
 class PointSensor {
  public:
   PointSensor(camera::Intrinsics K, std::vector<Vec3> points_W, PointSensorOptions options);
-  /// Observes the points from camera pose wMc; draws noise from rng.
-  const PointObservation& observe(const Pose& wMc, Rng& rng);
+  /// Observes the points from camera pose wMc; draws noise from rng. The first observation
+  /// defines the desired image (m_star, pixel_star) of every later one.
+  const Correspondences& observe(const Pose& wMc, Rng& rng);
   const camera::Intrinsics& intrinsics() const { return K_; }
   std::size_t size() const { return points_W_.size(); }
 
@@ -42,7 +38,9 @@ class PointSensor {
   camera::Intrinsics K_;
   std::vector<Vec3> points_W_;
   PointSensorOptions options_;
-  PointObservation obs_;
+  Correspondences obs_;
+  std::vector<char> desired_visible_;
+  bool have_desired_ = false;
 };
 
 }  // namespace seahold::sim

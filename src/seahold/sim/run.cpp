@@ -3,17 +3,20 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <memory>
 
 #include <fmt/format.h>
 
-#include "seahold/core/rotation.hpp"
 #include "seahold/io/atomic_file.hpp"
 #include "seahold/io/csv_writer.hpp"
 #include "seahold/io/vehicle_file.hpp"
-#include "seahold/servo/control_law.hpp"
+#include "seahold/scene/seabed_texture.hpp"
+#include "seahold/sim/camera_video.hpp"
+#include "seahold/sim/controller.hpp"
+#include "seahold/sim/image_sensor.hpp"
 #include "seahold/sim/plane_estimator.hpp"
+#include "seahold/sim/plant.hpp"
 #include "seahold/sim/point_sensor.hpp"
-#include "seahold/vehicle/propagator.hpp"
 #include "seahold/vehicle/thrusters.hpp"
 
 namespace seahold::sim {
@@ -32,14 +35,26 @@ std::vector<Vec3> targetPointsDesired(const io::Scenario& sc) {
   return out;
 }
 
-servo::ReducedLawOptions reducedOptions(const io::ControlConfig& c) {
-  servo::ReducedLawOptions o;
-  o.lambda = c.lambda;
-  o.pid.K_P = c.Kp;
-  o.pid.K_D = c.Kd;
-  o.pid.K_I = c.Ki;
-  o.pid.T_s = c.Ts;
-  if (c.integral_limit) o.pid.integral_limit = Vec6::Constant(*c.integral_limit);
+ImageSensorOptions imageSensorOptions(const io::Scenario& sc) {
+  ImageSensorOptions o;
+  o.render.camera = sc.camera;
+  auto& tex = o.render.seabed.texture;
+  tex.type = *scene::seabedTypeFromName(sc.seabed.type);
+  tex.seed = sc.seabed.seed;
+  tex.image_path = sc.seabed.texture_image.string();
+  tex.image_size_m = sc.seabed.texture_size;
+  o.render.seabed.distance_m = sc.seabed.distance;
+  o.render.seabed.slope_rad = sc.seabed.slope_deg * M_PI / 180.0;
+  o.render.lamp.level_percent = sc.seabed.lamp_percent;
+  o.render.sensor.gain_dn *= sc.seabed.exposure_gain;
+  o.render.snow.enabled = sc.seabed.marine_snow;
+  o.sensor_noise = sc.seabed.sensor_noise;
+  o.clear_half_width_m = sc.seabed.clear_half_width;
+  o.tracker.max_features = sc.tracker.features;
+  o.tracker.window = sc.tracker.window;
+  o.tracker.levels = sc.tracker.levels;
+  o.tracker.x84 = sc.tracker.x84;
+  o.tracker.photometric_normalisation = sc.tracker.photometric;
   return o;
 }
 
@@ -55,10 +70,46 @@ std::vector<std::string> timeseriesColumns() {
 struct RunFolder {
   io::CsvWriter timeseries;
   io::CsvWriter features;
-  RunFolder(const std::filesystem::path& dir)
+  std::unique_ptr<CameraVideo> video;
+  explicit RunFolder(const std::filesystem::path& dir)
       : timeseries(dir / "timeseries.csv", timeseriesColumns()),
         features(dir / "features.csv", {"t_s", "id", "u_px", "v_px", "u_star_px", "v_star_px", "visible"}) {}
 };
+
+/// The sensor of the scenario: ideal points (ch. 6) or rendered images + tracker (ch. 5, 7).
+class Sensor {
+ public:
+  explicit Sensor(const io::Scenario& sc) {
+    if (sc.sensor == io::Sensor::Images) {
+      images_ = std::make_unique<ImageSensor>(imageSensorOptions(sc));
+    } else {
+      const Pose wMd = poseFromEta(sc.eta0);
+      std::vector<Vec3> points_W;
+      for (const Vec3& p_d : targetPointsDesired(sc)) points_W.push_back(wMd * p_d);
+      points_ = std::make_unique<PointSensor>(sc.camera, points_W,
+                                              PointSensorOptions{.bounded = sc.image_bounded,
+                                                                 .margin_px = sc.image_margin_px,
+                                                                 .sigma_pix = sc.noise.sigma_pix,
+                                                                 .noise_depth_m = sc.control.dstar,
+                                                                 .per_point = sc.noise.per_point,
+                                                                 .quantise_px = sc.noise.quantise_px});
+    }
+  }
+  const Correspondences& observe(const Pose& wMc, double t, Rng& rng) {
+    return images_ ? images_->observe(wMc, t, rng) : points_->observe(wMc, rng);
+  }
+  const ImageSensor* images() const { return images_.get(); }
+
+ private:
+  std::unique_ptr<PointSensor> points_;
+  std::unique_ptr<ImageSensor> images_;
+};
+
+std::string lossDetail(const Sensor& sensor) {
+  if (!sensor.images()) return "";
+  const std::string why = sensor.images()->lastLossReason();
+  return why.empty() ? "" : ", the last lost by " + why;
+}
 
 }  // namespace
 
@@ -66,94 +117,76 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   const auto model = io::loadVehicleFile(sc.vehicle_file);
   const io::ControlConfig& ctl = sc.control;
+  const bool tracked = sc.sensor == io::Sensor::Images;
 
-  // Desired view: the camera (= body, A3) at the initial pose.
-  const Pose wMd = poseFromEta(sc.eta0);
-  std::vector<Vec3> points_W;
-  for (const Vec3& p_d : targetPointsDesired(sc)) points_W.push_back(wMd * p_d);
-
-  PointSensor sensor(sc.camera, points_W,
-                     {.bounded = sc.image_bounded,
-                      .margin_px = sc.image_margin_px,
-                      .sigma_pix = sc.noise.sigma_pix,
-                      .noise_depth_m = ctl.dstar,
-                      .per_point = sc.noise.per_point,
-                      .quantise_px = sc.noise.quantise_px});
-  Rng noise_rng = Rng::stream(sc.seed, "tracking-noise");
+  Plant plant(sc, *model);
+  Sensor sensor(sc);
+  Controller controller(sc);
+  const bool planar_law = ctl.scheme == io::Scheme::Cog2D || ctl.scheme == io::Scheme::ImageBased;
+  PlaneEstimator estimator({.robust = tracked || ctl.estimator == io::Estimator::Ransac, .decompose = !planar_law});
+  Rng noise_rng = Rng::stream(sc.seed, "sensor-noise");
   Rng ransac_rng = Rng::stream(sc.seed, "ransac");
-  const PointObservation desired = sensor.observe(wMd, noise_rng);
-  const std::vector<Vec2> m_star = desired.m;
-  const std::vector<Vec2> px_star = desired.pixel;
-
-  PlaneEstimator estimator({.robust = ctl.estimator == io::Estimator::Ransac});
-  servo::ReducedTwoHalfDController reduced(reducedOptions(ctl));
-  const servo::TaskOptions task_options{
-      .variant = ctl.scheme == io::Scheme::TwoHalfDTiltCompensated ? servo::TaskVariant::tilt_compensated
-                                                                   : servo::TaskVariant::thesis,
-      .d_star = ctl.dstar};
 
   std::optional<RunFolder> folder;
   if (options.out_dir) {
     io::writeFileAtomically(*options.out_dir / "scenario.yaml", sc.resolved_yaml);
     folder.emplace(*options.out_dir);
+    if (sc.video && tracked)
+      folder->video = std::make_unique<CameraVideo>(*options.out_dir / "camera.mp4", 1.0 / ctl.Ts,
+                                                    cv::Size(sc.camera.width, sc.camera.height));
   }
 
-  vehicle::VehicleState state{sc.eta0, sc.nu0};
   std::deque<Vec4> pending(static_cast<std::size_t>(ctl.delay), Vec4::Zero());  // R5.6, A13
   Trajectory traj;
-  traj.min_features = static_cast<int>(points_W.size());
+  traj.min_features = -1;
   std::optional<StopEvent> stop;
-  const long periods = std::lround(std::floor(sc.duration / ctl.Ts + 1e-9));
   std::vector<Vec2> md, mc;
-  double next_flush = 1.0;
+  double next_flush = 1.0, next_progress = 0.0;
   const std::size_t controlled = static_cast<std::size_t>(ctl.controlled_point);
+  Vec2 ctrl_star = Vec2::Zero();  // images: the desired centroid of all selected features
+  double t = 0.0;
 
-  for (long k = 0; k <= periods && !stop; ++k) {
-    const double t = k * ctl.Ts;
+  for (long k = 0; !stop; ++k) {
     if (options.stop && options.stop->load()) {
       stop = StopEvent{Status::Interrupted, fmt::format("interrupted by the user at t = {:.1f} s", t)};
       break;
     }
+    const vehicle::VehicleState& state = plant.state();
     traj.add(t, state.eta);
 
-    // Sensor: the camera image of the target at the true pose.
-    const PointObservation& obs = sensor.observe(poseFromEta(state.eta), noise_rng);
-    traj.min_features = std::min(traj.min_features, obs.num_visible);
+    // Sensor: the camera's view of the target at the true pose.
+    const Correspondences& obs = sensor.observe(plant.cameraPose(), t, noise_rng);
+    traj.min_features = traj.min_features < 0 ? obs.num_visible : std::min(traj.min_features, obs.num_visible);
+    if (k == 0 && tracked) {
+      for (const Vec2& m : obs.m_star) ctrl_star += m / static_cast<double>(obs.size());
+    }
 
     // Estimator and law; a failure stops the run with its reason.
-    Vec6 e = Vec6::Zero();
-    Vec4 demand = Vec4::Zero();
-    md.clear();
-    mc.clear();
-    std::size_t controlled_in_set = 0;
-    for (std::size_t i = 0; i < obs.m.size(); ++i) {
-      if (!obs.visible[i]) continue;
-      if (i == controlled) controlled_in_set = md.size();
-      md.push_back(m_star[i]);
-      mc.push_back(obs.m[i]);
-    }
-    if (obs.num_visible < 4) {
-      stop = StopEvent{Status::Lost, fmt::format("fewer than 4 target points in view at t = {:.1f} s ({} left)", t,
-                                                 obs.num_visible)};
-    } else if (!obs.visible[controlled]) {
+    ControlOutput control;
+    const Vec2 position_error = state.eta.head<2>() - sc.eta0.head<2>();
+    if (!controller.needsImage()) {
+      control = controller.update(obs, nullptr, position_error, plant.velocityW());
+    } else if (obs.num_visible < 4) {
+      stop = StopEvent{Status::Lost, fmt::format("fewer than 4 features in view at t = {:.1f} s ({} left{})", t,
+                                                 obs.num_visible, lossDetail(sensor))};
+    } else if (!tracked && !obs.visible[controlled]) {
       stop = StopEvent{Status::Lost, fmt::format("the controlled point left the view at t = {:.1f} s", t)};
-    } else if (auto est = estimator.estimate(md, mc, controlled_in_set, ransac_rng); !est) {
-      stop = StopEvent{Status::Lost, fmt::format("homography estimation failed at t = {:.1f} s: {}", t, est.message())};
-    } else if (auto task = servo::twoHalfDTask(est->measurement, task_options); !task.ok()) {
-      stop = StopEvent{Status::Lost, fmt::format("task function undefined at t = {:.1f} s: {}", t, task.message)};
     } else {
-      e = task.value->e;
-      if (ctl.scheme == io::Scheme::TwoHalfDFull) {
-        auto cmd = servo::proportionalLaw(*task.value, ctl.Kp, ctl.lambda);
-        if (!cmd.ok()) stop = StopEvent{Status::Lost, fmt::format("6-d.o.f. law undefined at t = {:.1f} s: {}", t, cmd.message)};
-        else demand = cmd.value->nu_r;
+      md.clear();
+      mc.clear();
+      for (std::size_t i = 0; i < obs.size(); ++i)
+        if (obs.visible[i]) md.push_back(obs.m_star[i]), mc.push_back(obs.m[i]);
+      const auto est = tracked ? estimator.estimate(md, mc, ctrl_star, std::nullopt, ransac_rng)
+                               : estimator.estimate(md, mc, obs.m_star[controlled], obs.m[controlled], ransac_rng);
+      if (!est) {
+        stop = StopEvent{Status::Lost, fmt::format("homography estimation failed at t = {:.1f} s: {}", t, est.message())};
       } else {
-        auto cmd = reduced.update(*task.value);
-        if (!cmd.ok()) stop = StopEvent{Status::Lost, fmt::format("reduced law undefined at t = {:.1f} s: {}", t, cmd.message)};
-        else demand = cmd.value->nu_r;
+        control = controller.update(obs, &*est, position_error, plant.velocityW());
       }
     }
-    const vehicle::ThrusterCommand thrust = vehicle::thrusterMapping(demand, {.saturate = ctl.saturation});
+    if (control.failure)
+      stop = StopEvent{Status::Lost, fmt::format("no command at t = {:.1f} s: {}", t, *control.failure)};
+    const vehicle::ThrusterCommand thrust = vehicle::thrusterMapping(control.demand, {.saturate = ctl.saturation});
     pending.push_back(thrust.U);
     const Vec4 U = pending.front();  // the command of `delay` periods ago acts now
     pending.pop_front();
@@ -163,46 +196,53 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       row[0] = t;
       for (int i = 0; i < 6; ++i) row[1 + i] = state.eta[i], row[7 + i] = state.nu[i];
       for (int i = 0; i < 4; ++i) row[13 + i] = U[i];
-      for (int i = 0; i < 6; ++i) row[17 + i] = e[i];
+      for (int i = 0; i < 6; ++i) row[17 + i] = control.e[i];
       row[23] = obs.num_visible;
       folder->timeseries.row(row);
-      for (std::size_t i = 0; i < obs.m.size(); ++i) {
-        const Vec2 px = obs.visible[i] ? obs.pixel[i] : px_star[i];
-        const std::array<double, 7> f{t, double(i), px.x(), px.y(), px_star[i].x(), px_star[i].y(),
-                                      double(obs.visible[i])};
+      for (std::size_t i = 0; i < obs.size(); ++i) {
+        const std::array<double, 7> f{t, double(i), obs.pixel[i].x(), obs.pixel[i].y(), obs.pixel_star[i].x(),
+                                      obs.pixel_star[i].y(), double(obs.visible[i])};
         folder->features.row(f);
       }
+      if (folder->video) folder->video->add(sensor.images()->frame(), obs);
       if (t >= next_flush) {
         folder->timeseries.flush();
         folder->features.flush();
         next_flush += 1.0;
       }
     }
-    if (stop || k == periods) break;
+    const double T = plant.nextPeriod();
+    if (stop || t + T > sc.duration + 1e-9) break;
 
-    // Plant: one control period of the vehicle under the held thrust.
-    const auto prop = vehicle::propagate(*model, state, sc.current_W, U, ctl.Ts, sc.integration_step);
-    if (!prop.ok()) {
-      stop = StopEvent{Status::Diverged, fmt::format("the vehicle state became non-finite or singular at t = {:.1f} s", t)};
-    } else if ((state.eta.head<3>() - sc.eta0.head<3>()).norm() > kDivergedDistanceM ||
-               state.nu.cwiseAbs().maxCoeff() > kDivergedSpeed) {
-      stop = StopEvent{Status::Diverged, fmt::format("the state is unbounded at t = {:.1f} s", t + ctl.Ts)};
-    } else if ((state.eta.head<3>() - sc.eta0.head<3>()).norm() > sc.hold_radius) {
-      stop = StopEvent{Status::Lost, fmt::format("carried beyond the hold radius of {:.2f} m at t = {:.1f} s",
-                                                 sc.hold_radius, t + ctl.Ts)};
+    // Plant: one control period under the held thrust.
+    if (auto failure = plant.advance(U, sc.current_W, T)) {
+      stop = StopEvent{Status::Diverged, fmt::format("{} at t = {:.1f} s", *failure, t)};
     }
-    if (stop && stop->status != Status::Interrupted) traj.add(t + ctl.Ts, state.eta);
-    if (options.progress && std::fmod(t, 1.0) < ctl.Ts * 0.5) options.progress(t, sc.duration);
+    t += T;
+    const vehicle::VehicleState& next = plant.state();
+    const double distance = (next.eta.head<3>() - sc.eta0.head<3>()).norm();
+    if (!stop && (!(distance < kDivergedDistanceM) || !(next.nu.cwiseAbs().maxCoeff() < kDivergedSpeed))) {
+      stop = StopEvent{Status::Diverged, fmt::format("the state is unbounded at t = {:.1f} s", t)};
+    } else if (!stop && distance > sc.hold_radius) {
+      stop = StopEvent{Status::Lost, fmt::format("carried beyond the hold radius of {:.2f} m at t = {:.1f} s",
+                                                 sc.hold_radius, t)};
+    }
+    if (stop) traj.add(t, next.eta);
+    if (options.progress && t >= next_progress) {
+      options.progress(t, sc.duration);
+      next_progress += 1.0;
+    }
   }
 
-  Outcome o = assessOutcome(traj, sc.eta0, stop,
-                            {.settle_window_s = sc.settle_window});
+  if (traj.min_features < 0) traj.min_features = 0;
+  Outcome o = assessOutcome(traj, sc.eta0, stop, {.settle_window_s = sc.settle_window});
   o.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   o.realtime_factor = o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0;
   if (options.trajectory_out) *options.trajectory_out = traj;
   if (folder) {
     folder->timeseries.close();
     folder->features.close();
+    if (folder->video) folder->video->close();
     io::writeFileAtomically(*options.out_dir / "summary.json", summaryJson(o, sc.name));
   }
   return o;

@@ -1,0 +1,105 @@
+#include "seahold/sim/controller.hpp"
+
+namespace seahold::sim {
+
+namespace {
+
+servo::ReducedLawOptions reducedOptions(const io::ControlConfig& c) {
+  servo::ReducedLawOptions o;
+  o.lambda = c.lambda;
+  o.pid.K_P = c.Kp;
+  o.pid.K_D = c.Kd;
+  o.pid.K_I = c.Ki;
+  o.pid.T_s = c.Ts;
+  if (c.integral_limit) o.pid.integral_limit = Vec6::Constant(*c.integral_limit);
+  return o;
+}
+
+/// The 2-D schemes take the surge and sway entries of the 6-vector gains.
+servo::PidOptions<2> planarPid(const io::ControlConfig& c) {
+  servo::PidOptions<2> o;
+  o.K_P = c.Kp.head<2>();
+  o.K_D = c.Kd.head<2>();
+  o.K_I = c.Ki.head<2>();
+  o.T_s = c.Ts;
+  if (c.integral_limit) o.integral_limit = Eigen::Vector2d::Constant(*c.integral_limit);
+  return o;
+}
+
+}  // namespace
+
+Controller::Controller(const io::Scenario& sc)
+    : scheme_(sc.control.scheme),
+      lambda_(sc.control.lambda),
+      Kp_(sc.control.Kp),
+      task_options_{.variant = sc.control.scheme == io::Scheme::TwoHalfDTiltCompensated
+                                   ? servo::TaskVariant::tilt_compensated
+                                   : servo::TaskVariant::thesis,
+                    .d_star = sc.control.dstar},
+      reduced_(reducedOptions(sc.control)),
+      cog_({.pid = planarPid(sc.control), .Z_g_star = sc.control.Zg_star, .lambda = sc.control.lambda}),
+      ground_truth_({.pid = planarPid(sc.control)}),
+      dstar_(sc.control.dstar) {}
+
+ControlOutput Controller::update(const Correspondences& obs, const PlaneEstimate* est, const Vec2& position_error_W,
+                                 const Vec2& velocity_W) {
+  ControlOutput out;
+  if (scheme_ == io::Scheme::GroundTruthPid) {  // (7.1), restoring sign (A10)
+    const Vec2 bg = ground_truth_.update(position_error_W, velocity_W);
+    out.demand << bg.x(), bg.y(), 0.0, 0.0;
+    out.e.head<2>() = position_error_W;
+    return out;
+  }
+  if (!est) {
+    out.failure = "no plane estimate";
+    return out;
+  }
+  s_.clear();
+  s_star_.clear();
+  for (std::size_t i = 0; i < obs.size(); ++i)
+    if (obs.visible[i]) s_.push_back(obs.m[i]), s_star_.push_back(obs.m_star[i]);
+
+  switch (scheme_) {
+    case io::Scheme::Cog2D: {  // (7.6), (7.7)
+      auto cmd = cog_.update(s_, s_star_, est->measurement.det_H);
+      if (!cmd.ok()) {
+        out.failure = cmd.message;
+        return out;
+      }
+      out.demand << cmd.value->beta_gamma.x(), cmd.value->beta_gamma.y(), 0.0, 0.0;
+      out.e.head<2>() = cmd.value->pid.e;
+      return out;
+    }
+    case io::Scheme::ImageBased: {  // (1.9): depths taken as d* (the desired depth)
+      Z_.assign(s_.size(), dstar_ * est->measurement.det_H);
+      auto cmd = servo::imageBasedLaw(s_, s_star_, Z_, {.lambda = lambda_});
+      if (!cmd.ok()) {
+        out.failure = cmd.message;
+        return out;
+      }
+      const Vec6& T = cmd.value->T_c;
+      out.demand << T[0], T[1], T[2], T[5];
+      out.e.head<2>() = cmd.value->e.head<2>();
+      return out;
+    }
+    default: break;
+  }
+  auto task = servo::twoHalfDTask(est->measurement, task_options_);  // (6.14)
+  if (!task.ok()) {
+    out.failure = "task function undefined: " + task.message;
+    return out;
+  }
+  out.e = task.value->e;
+  if (scheme_ == io::Scheme::TwoHalfDFull) {  // (6.19)-(6.21)
+    auto cmd = servo::proportionalLaw(*task.value, Kp_, lambda_);
+    if (!cmd.ok()) out.failure = "6-d.o.f. law undefined: " + cmd.message;
+    else out.demand = cmd.value->nu_r;
+    return out;
+  }
+  auto cmd = reduced_.update(*task.value);  // (6.26)
+  if (!cmd.ok()) out.failure = "reduced law undefined: " + cmd.message;
+  else out.demand = cmd.value->nu_r;
+  return out;
+}
+
+}  // namespace seahold::sim

@@ -1,0 +1,64 @@
+#include "seahold/sim/image_sensor.hpp"
+
+#include <cmath>
+
+namespace seahold::sim {
+
+namespace {
+
+/// The scenario's seabed texture; with a clear strip, the albedo of |y_w| < half_width is set to
+/// the tile's mean (no texture, so no features there). For a level seabed the texture's v
+/// co-ordinate is y_w, periodic over the tile.
+scene::SeabedTexture seabedTexture(const ImageSensorOptions& o) {
+  scene::SeabedTexture tex = scene::SeabedTexture::generate(o.render.seabed.texture);
+  if (o.clear_half_width_m <= 0) return tex;
+  cv::Mat level0 = tex.level(0).clone();
+  const double mean = tex.meanAlbedo(), texel = tex.texelSize(), tile = tex.tileSize();
+  for (int j = 0; j < level0.rows; ++j) {
+    const double v = std::remainder((j + 0.5) * texel, tile);  // y_w in (-tile/2, tile/2]
+    if (std::abs(v) < o.clear_half_width_m) level0.row(j).setTo(mean);
+  }
+  return scene::SeabedTexture::fromAlbedo(level0, texel);
+}
+
+}  // namespace
+
+ImageSensor::ImageSensor(const ImageSensorOptions& options)
+    : options_(options), renderer_(options.render, seabedTexture(options)), tracker_(options.tracker) {}
+
+const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rng) {
+  renderer_.render(wMc, frame_, options_.sensor_noise ? &rng : nullptr, t_s);
+  if (!tracker_.started()) tracker_.start(frame_);
+  else tracker_.track(frame_);
+  const auto& features = tracker_.features();
+  const camera::Intrinsics& K = options_.render.camera;
+  obs_.m.resize(features.size());
+  obs_.m_star.resize(features.size());
+  obs_.pixel.resize(features.size());
+  obs_.pixel_star.resize(features.size());
+  obs_.visible.resize(features.size());
+  obs_.num_visible = 0;
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    const auto& f = features[i];
+    obs_.pixel_star[i] = f.first_px;
+    obs_.m_star[i] = camera::normalisedFromPixel(K, f.first_px);
+    obs_.pixel[i] = f.position_px;
+    obs_.m[i] = camera::normalisedFromPixel(K, f.position_px);
+    obs_.visible[i] = f.tracked() ? 1 : 0;
+    obs_.num_visible += obs_.visible[i];
+  }
+  return obs_;
+}
+
+std::string ImageSensor::lastLossReason() const {
+  int latest = -1;
+  std::string reason;
+  for (const auto& f : tracker_.features())
+    if (!f.tracked() && f.lost_frame >= latest) {
+      latest = f.lost_frame;
+      reason = std::string(tracking::toString(f.reason));
+    }
+  return reason;
+}
+
+}  // namespace seahold::sim

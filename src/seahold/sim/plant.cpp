@@ -1,0 +1,49 @@
+#include "seahold/sim/plant.hpp"
+
+#include <fmt/format.h>
+
+#include "seahold/rig/rig_file.hpp"
+#include "seahold/vehicle/kinematics.hpp"
+
+namespace seahold::sim {
+
+Plant::Plant(const io::Scenario& sc, const vehicle::VehicleModel& model)
+    : scenario_(sc), model_(model), state_{sc.eta0, sc.nu0} {
+  if (sc.plant == io::Plant::Rig) {
+    rig::RigParams params = rig::loadRigFile(sc.rig_file);
+    params.emulation.T_vs_s = sc.control.Ts;
+    params.emulation.jitter.enabled = sc.rig_jitter;
+    rig_ = std::make_unique<rig::RigEmulation>(model_, params, sc.seed, state_);
+    syncFromRig();
+  }
+}
+
+void Plant::syncFromRig() {
+  // The camera rides on the robot: its position, level attitude; the model's body velocity.
+  const Vec2 xy = rig_->robotTruePosition();
+  state_.eta = scenario_.eta0;
+  state_.eta.head<2>() = xy;
+  state_.eta.tail<3>().setZero();
+  state_.nu = rig_->model().nu;
+}
+
+Vec2 Plant::velocityW() const {
+  if (rig_) return rig_->robotTrueVelocity();
+  return (vehicle::J1(state_.eta.tail<3>()) * state_.nu.head<3>()).head<2>();
+}
+
+double Plant::nextPeriod() { return rig_ ? rig_->nextPeriod() : scenario_.control.Ts; }
+
+std::optional<std::string> Plant::advance(const Vec4& U, const Vec3& Vc_W, double T_s) {
+  if (rig_) {
+    const rig::StepResult r = rig_->period(U, Vc_W, T_s);
+    syncFromRig();
+    if (!r.ok()) return "the rig stopped: " + r.message;
+    return std::nullopt;
+  }
+  const auto prop = vehicle::propagate(model_, state_, Vc_W, U, T_s, scenario_.integration_step);
+  if (!prop.ok()) return std::string("the vehicle state became non-finite or singular");
+  return std::nullopt;
+}
+
+}  // namespace seahold::sim

@@ -1,0 +1,40 @@
+#pragma once
+// The plant of the closed loop: the vehicle model alone, or the vehicle model carried by the
+// emulated Cartesian rig of chapter 3 (the camera then rides on the robot, which follows the
+// model's surge and sway; R2.3). One call advances one control period under held thrust.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "seahold/core/pose.hpp"
+#include "seahold/io/scenario.hpp"
+#include "seahold/rig/emulation.hpp"
+#include "seahold/vehicle/propagator.hpp"
+
+namespace seahold::sim {
+
+class Plant {
+ public:
+  Plant(const io::Scenario& scenario, const vehicle::VehicleModel& model);
+
+  /// Pose and velocity of what carries the camera: the vehicle, or the robot (level, at the
+  /// rig's height) whose x, y follow the model.
+  const vehicle::VehicleState& state() const { return state_; }
+  /// The camera's pose in the Earth frame (camera = body, A3).
+  Pose cameraPose() const { return poseFromEta(state_.eta); }
+  /// Earth-frame horizontal velocity of the carrier (the ground-truth PID's measurement).
+  Vec2 velocityW() const;
+  /// Length of the next control period: T_s, or a jittered one on the rig (R2.4).
+  double nextPeriod();
+  /// Advances one period; a failure (non-finite state, a rig end limit) is returned as a sentence.
+  std::optional<std::string> advance(const Vec4& U, const Vec3& Vc_W, double T_s);
+
+ private:
+  const io::Scenario& scenario_;
+  const vehicle::VehicleModel& model_;
+  std::unique_ptr<rig::RigEmulation> rig_;
+  vehicle::VehicleState state_;
+  void syncFromRig();
+};
+
+}  // namespace seahold::sim
