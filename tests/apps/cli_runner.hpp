@@ -33,7 +33,8 @@ struct CliResult {
 
 struct CliOptions {
   std::optional<rlim_t> file_size_limit_bytes;  ///< RLIMIT_FSIZE in the child
-  std::optional<double> signal_after_s;         ///< send `signal` this long after the start
+  std::optional<double> signal_after_s;         ///< send `signal` this long after the start,
+  std::filesystem::path signal_after_file;      ///< ... or, when set, after this file appears
   int signal = SIGINT;
   double deadline_s = 120.0;
   std::filesystem::path cwd;                    ///< empty: the test's working directory
@@ -88,6 +89,7 @@ inline CliResult runSeahold(const std::vector<std::string>& args, const CliOptio
   }
   CliResult r;
   bool signalled = false;
+  std::optional<double> armed_at;  // when the signal's delay starts counting
   int status = 0;
   while (true) {
     const pid_t w = ::waitpid(pid, &status, WNOHANG);
@@ -96,7 +98,8 @@ inline CliResult runSeahold(const std::vector<std::string>& args, const CliOptio
       r.wall_s = t;
       break;
     }
-    if (opt.signal_after_s && !signalled && t >= *opt.signal_after_s) {
+    if (!armed_at && (opt.signal_after_file.empty() || fs::exists(opt.signal_after_file))) armed_at = t;
+    if (opt.signal_after_s && !signalled && armed_at && t - *armed_at >= *opt.signal_after_s) {
       ::kill(pid, opt.signal);
       signalled = true;
     }

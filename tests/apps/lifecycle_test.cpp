@@ -30,9 +30,13 @@ std::size_t lineCount(const std::string& s) {
 TEST(Interrupt, SigintStopsALongRunCleanly) {
   const fs::path dir = freshTempDir("sigint");
   const fs::path out = dir / "run";
-  // 20000 s simulated (100000 periods): far longer than the 0.3 s before the signal.
+  // 20000 s simulated (100000 periods): far longer than the 0.3 s between the start of the
+  // loop (its timeseries file appears) and the signal.
   const auto r = runSeahold({"run", "--preset", "ch6-noise-5px", "--set", "duration=20000", "--out", out.string()},
-                            CliOptions{.signal_after_s = 0.3, .signal = SIGINT, .deadline_s = 60});
+                            CliOptions{.signal_after_s = 0.3,
+                                       .signal_after_file = out / "timeseries.csv.partial",
+                                       .signal = SIGINT,
+                                       .deadline_s = 60});
   ASSERT_FALSE(r.timed_out) << describe(r);
   ASSERT_TRUE(r.exited) << describe(r);
   EXPECT_EQ(r.exit_code, 130) << describe(r);

@@ -99,6 +99,7 @@ void truncateFile(const fs::path& p, double fraction) {
 /// Writes every hostile input into dir; returns (name, path).
 std::vector<std::pair<std::string, fs::path>> makeHostileInputs(const fs::path& dir) {
   std::vector<std::pair<std::string, fs::path>> in;
+  fs::create_directories(dir);
   const cv::Mat base = texture(128, 1);
 
   cv::imwrite((dir / "good.png").string(), base);

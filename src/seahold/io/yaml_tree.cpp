@@ -157,6 +157,8 @@ void applySet(LayeredYaml& into, const std::string& expression, const YAML::Node
       schemaNode.reset(YAML::Node());
       continue;
     }
+    if (!node.IsMap())
+      throw InputError("--set", key, part, "a key only inside a map (" + (path.empty() ? "the scenario" : path) + " is " + shapeName(node) + ")");
     const YAML::Node& schemaView = schemaNode;
     const YAML::Node expected = schemaView.IsMap() ? schemaView[part] : YAML::Node();
     if (!expected.IsDefined()) {
