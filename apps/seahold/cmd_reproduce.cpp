@@ -10,6 +10,7 @@
 #include "seahold/experiments/ch3.hpp"
 #include "seahold/experiments/ch5.hpp"
 #include "seahold/experiments/ch6.hpp"
+#include "seahold/experiments/ch7.hpp"
 #include "seahold/io/atomic_file.hpp"
 
 namespace seahold::app {
@@ -41,8 +42,8 @@ void assembleReport(const std::filesystem::path& out) {
 void reproduceCommand(const ReproduceArgs& a) {
   prepareRunFolder(a.out);
   const bool all = a.chapter == "all";
-  if (!all && a.chapter != "ch3" && a.chapter != "ch5" && a.chapter != "ch6")
-    throw InputError("command line", "chapter", a.chapter, "ch3, ch5, ch6 or all");
+  if (!all && a.chapter != "ch3" && a.chapter != "ch5" && a.chapter != "ch6" && a.chapter != "ch7")
+    throw InputError("command line", "chapter", a.chapter, "ch3, ch5, ch6, ch7 or all");
   if (a.chapter == "ch3" || all) {
     const auto report = experiments::reproduceCh3(std::filesystem::path(a.out));
     io::writeFileAtomically(std::filesystem::path(a.out) / "reproduction-ch3.md", report.markdown);
@@ -60,6 +61,12 @@ void reproduceCommand(const ReproduceArgs& a) {
     std::printf("%s\n", report.brief.c_str());
     runPythonScript("plot_ch6.py", "'" + std::string(a.out) + "'");
   }
+  if (a.chapter == "ch7" || all) {
+    const auto report =
+        experiments::reproduceCh7({.out_dir = a.out, .jobs = a.jobs, .quick = a.quick, .stop = &stopRequested()});
+    std::printf("%s\n", report.brief.c_str());
+    runPythonScript("plot_ch6.py", "'" + std::string(a.out) + "'");
+  }
   assembleReport(a.out);
 }
 }  // namespace
@@ -67,7 +74,7 @@ void reproduceCommand(const ReproduceArgs& a) {
 void registerReproduceCommand(CLI::App& app) {
   auto args = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = app.add_subcommand("reproduce", "Re-run a chapter's experiments and write its report");
-  cmd->add_option("chapter", args->chapter, "ch3 | ch5 | ch6 | all")->required();
+  cmd->add_option("chapter", args->chapter, "ch3 | ch5 | ch6 | ch7 | all")->required();
   cmd->add_option("--out", args->out, "Output folder for report.md, figures/ and runs/");
   cmd->add_option("-j,--jobs", args->jobs, "Parallel runs")->check(CLI::Range(1, 256));
   cmd->add_flag("--quick", args->quick, "Shorter runs and coarser sweeps (a smoke test, not the report)");
