@@ -68,3 +68,16 @@ integration_step: 0.02       # RK4 step, s: |lambda h| < 0.06 for ANGUS (vehicle
 hold_radius: 2.0             # beyond this distance from the start the vehicle is lost (A4), m
 settle_window: 100.0         # the final window over which "held" is judged (A4), s
 seed: 1
+faults: []                   # faults injected into the loop, each {type, start (s), duration (s), severity},
+                             # active for start <= t < start + duration; severity by type (default 1):
+  # dropped_frames  no image: the sensor gives nothing (severity unused)
+  # frozen_camera   the last frame repeated, so the same correspondences (severity unused)
+  # jitter          control period max(h, N(213 ms, (115 ms x severity)^2)) on the rig and the vehicle (R2.4)
+  # lamp            lamp power x severity (>= 0; images only)
+  # occluder        a dark disc covering severity (0, 1] of the image area, drifting across (images only)
+  # marine_snow     a burst of marine snow: 150 particles/m^3 x severity in (0, 10] (images only)
+  # thruster_stuck  the port thruster held at severity in [-1, 1]
+  # calibration     the estimator's focal lengths and principal point x (1 + severity), |severity| < 0.5;
+  #                 the rendering/projection keep the true camera
+  # dstar           the law's d* (2.5d, ibvs) and Z_g* (2d-cog) x severity (> 0)
+  # On a missing or frozen image the controller holds its last command and leaves its PID alone.

@@ -119,5 +119,41 @@ TEST(Scenario, EveryPresetLoads) {
   }
 }
 
+TEST(Scenario, FaultsDefaultToNoneAndLoadInOrder) {
+  EXPECT_TRUE(loadScenario({}).faults.empty());
+  const Scenario sc = loadScenario({.file = writeTemp("faults.yaml",
+                                                      "faults:\n"
+                                                      "  - {type: dropped_frames, start: 60, duration: 10}\n"
+                                                      "  - {type: thruster_stuck, start: 0, duration: 5, severity: -0.5}\n")});
+  ASSERT_EQ(sc.faults.size(), 2u);
+  EXPECT_EQ(sc.faults[0].type, FaultType::DroppedFrames);
+  EXPECT_DOUBLE_EQ(sc.faults[0].severity, 1.0);
+  EXPECT_TRUE(sc.faults[0].activeAt(60.0));
+  EXPECT_FALSE(sc.faults[0].activeAt(70.0));
+  EXPECT_EQ(sc.faults[1].type, FaultType::ThrusterStuck);
+  EXPECT_DOUBLE_EQ(sc.faults[1].severity, -0.5);
+  for (const char* name : {"dropped_frames", "frozen_camera", "jitter", "lamp", "occluder", "marine_snow",
+                           "thruster_stuck", "calibration", "dstar"})
+    EXPECT_EQ(toString(*faultTypeFromName(name)), name);
+}
+
+TEST(Scenario, MalformedFaultsAreRefusedWithTheirKey) {
+  auto key = [](const std::string& fault) { return refusal("faults:\n  - " + fault + "\n").key(); };
+  EXPECT_EQ(key("{type: dropped_frame, start: 1, duration: 1}"), "faults.0.type");
+  EXPECT_EQ(key("{type: lamp, start: 1, duration: -1, severity: 0.5}"), "faults.0.duration");
+  EXPECT_EQ(key("{type: lamp, start: .nan, duration: 1}"), "faults.0.start");
+  EXPECT_EQ(key("{type: lamp, start: 1, duration: 1, severity: .nan}"), "faults.0.severity");
+  EXPECT_EQ(key("{type: lamp, start: 1, duration: 1, colour: red}"), "faults.0.colour");
+  EXPECT_EQ(key("{type: thruster_stuck, start: 1, duration: 1, severity: 2}"), "faults.0.severity");
+  EXPECT_EQ(key("{type: occluder, start: 1, duration: 1, severity: 0}"), "faults.0.severity");
+  EXPECT_EQ(key("{start: 1, duration: 1}"), "faults.0.type");
+  EXPECT_EQ(key("{type: lamp, start: 1}"), "faults.0.duration");
+  EXPECT_EQ(key("[1, 2]"), "faults.0");
+  EXPECT_EQ(refusal("faults:\n  - {type: lamp, start: 1, duration: 1}\n  - {type: x, start: 1, duration: 1}\n").key(),
+            "faults.1.type");
+  EXPECT_EQ(refusal("faults: {type: lamp}\n").key(), "faults");
+  EXPECT_EQ(refusal("{}\n", {"faults=[{type: jitter, start: 0, duration: -2}]"}).key(), "faults.0.duration");
+}
+
 }  // namespace
 }  // namespace seahold::io

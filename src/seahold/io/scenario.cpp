@@ -1,5 +1,6 @@
 #include "seahold/io/scenario.hpp"
 
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -22,6 +23,34 @@ std::string toString(Scheme s) {
     case Scheme::ImageBased: return "ibvs";
   }
   return "?";
+}
+
+namespace {
+
+constexpr std::array<std::pair<FaultType, const char*>, 9> kFaultNames{{
+    {FaultType::DroppedFrames, "dropped_frames"},
+    {FaultType::FrozenCamera, "frozen_camera"},
+    {FaultType::Jitter, "jitter"},
+    {FaultType::Lamp, "lamp"},
+    {FaultType::Occluder, "occluder"},
+    {FaultType::MarineSnow, "marine_snow"},
+    {FaultType::ThrusterStuck, "thruster_stuck"},
+    {FaultType::Calibration, "calibration"},
+    {FaultType::Dstar, "dstar"},
+}};
+
+}  // namespace
+
+std::string toString(FaultType f) {
+  for (const auto& [type, name] : kFaultNames)
+    if (type == f) return name;
+  return "?";
+}
+
+std::optional<FaultType> faultTypeFromName(const std::string& name) {
+  for (const auto& [type, n] : kFaultNames)
+    if (n == name) return type;
+  return std::nullopt;
 }
 
 namespace {
@@ -152,6 +181,72 @@ std::vector<Vec3> parsePoints(const Reader& r) {
 
 void checkGains(const Reader& r, const std::string& key, const Vec6& g) {
   if ((g.array() < 0).any()) r.fail(key, "a negative gain", "gains >= 0 (positive diagonal matrices, (6.26))");
+}
+
+/// faults: a list of {type, start, duration, severity} maps; the schema checks only that it is a
+/// list, so every element is checked here.
+std::vector<Fault> parseFaults(const Reader& r) {
+  const YAML::Node n = r.node("faults");
+  if (!n.IsSequence()) r.fail("faults", "(not a list)", "a list of {type, start, duration, severity}");
+  std::string names;
+  for (const auto& [type, name] : kFaultNames) names += (names.empty() ? "" : ", ") + std::string(name);
+  std::vector<Fault> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string key = "faults." + std::to_string(i);
+    const YAML::Node f = n[i];
+    if (!f.IsMap()) r.fail(key, r.scalarText(f), "a map {type, start, duration, severity}");
+    for (const auto& kv : f) {
+      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(not a name)";
+      if (!std::set<std::string>{"type", "start", "duration", "severity"}.count(k))
+        r.fail(key + "." + k, "(unknown key)", "one of the keys [type, start, duration, severity]");
+    }
+    Fault fault;
+    const YAML::Node type = f["type"];
+    if (!type.IsDefined()) r.fail(key + ".type", "(missing)", "one of " + names);
+    if (!type.IsScalar()) r.fail(key + ".type", "(not a name)", "one of " + names);
+    const auto t = faultTypeFromName(type.Scalar());
+    if (!t) r.fail(key + ".type", type.Scalar(), "one of " + names);
+    fault.type = *t;
+    auto number = [&](const char* name, bool required, double fallback) {
+      const YAML::Node v = f[name];
+      if (!v.IsDefined()) {
+        if (required) r.fail(key + "." + name, "(missing)", "a number");
+        return fallback;
+      }
+      return r.numberOf(v, key + "." + name);
+    };
+    fault.start_s = number("start", true, 0.0);
+    if (fault.start_s < 0) r.fail(key + ".start", f["start"].Scalar(), "a time >= 0 s");
+    fault.duration_s = number("duration", true, 0.0);
+    if (fault.duration_s < 0) r.fail(key + ".duration", f["duration"].Scalar(), "a duration >= 0 s");
+    fault.severity = number("severity", false, 1.0);
+    const std::string sev = f["severity"].IsDefined() ? f["severity"].Scalar() : "1";
+    const double s = fault.severity;
+    switch (fault.type) {
+      case FaultType::Jitter:
+      case FaultType::Lamp:
+        if (s < 0) r.fail(key + ".severity", sev, "a factor >= 0");
+        break;
+      case FaultType::Occluder:
+        if (!(s > 0 && s <= 1)) r.fail(key + ".severity", sev, "a fraction of the image area in (0, 1]");
+        break;
+      case FaultType::ThrusterStuck:
+        if (std::abs(s) > 1) r.fail(key + ".severity", sev, "a thruster value in [-1, 1]");
+        break;
+      case FaultType::Calibration:
+        if (!(std::abs(s) < 0.5)) r.fail(key + ".severity", sev, "a fraction in (-0.5, 0.5)");
+        break;
+      case FaultType::MarineSnow:
+        if (!(s > 0 && s <= 10)) r.fail(key + ".severity", sev, "a density factor in (0, 10]");
+        break;
+      case FaultType::Dstar:
+        if (!(s > 0)) r.fail(key + ".severity", sev, "a factor > 0");
+        break;
+      default: break;
+    }
+    out.push_back(fault);
+  }
+  return out;
 }
 
 std::string emit(const YAML::Node& n) {
@@ -302,6 +397,7 @@ Scenario loadScenario(const ScenarioRequest& request) {
   sc.hold_radius = r.positive("hold_radius");
   sc.settle_window = r.positive("settle_window");
   sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1L << 53)));
+  sc.faults = parseFaults(r);
 
   if (c.scheme == Scheme::GroundTruthPid && sc.plant == Plant::Rig)
     r.fail("control.scheme", "gt-pid", "the vehicle plant: the ground-truth PID of (7.1) runs on the model alone");

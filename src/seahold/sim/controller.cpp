@@ -42,7 +42,7 @@ Controller::Controller(const io::Scenario& sc)
       dstar_(sc.control.dstar) {}
 
 ControlOutput Controller::update(const Correspondences& obs, const PlaneEstimate* est, const Vec2& position_error_W,
-                                 const Vec2& velocity_W) {
+                                 const Vec2& velocity_W, double dstar_factor) {
   ControlOutput out;
   if (scheme_ == io::Scheme::GroundTruthPid) {  // (7.1), restoring sign (A10)
     const Vec2 bg = ground_truth_.update(position_error_W, velocity_W);
@@ -66,12 +66,14 @@ ControlOutput Controller::update(const Correspondences& obs, const PlaneEstimate
         out.failure = cmd.message;
         return out;
       }
-      out.demand << cmd.value->beta_gamma.x(), cmd.value->beta_gamma.y(), 0.0, 0.0;
+      const Vec2 bg = dstar_factor * cmd.value->beta_gamma;
+      out.demand << bg.x(), bg.y(), 0.0, 0.0;
       out.e.head<2>() = cmd.value->pid.e;
+      out.integral.head<2>() = cmd.value->pid.integral;
       return out;
     }
     case io::Scheme::ImageBased: {  // (1.9): depths taken as d* (the desired depth)
-      Z_.assign(s_.size(), dstar_ * est->measurement.det_H);
+      Z_.assign(s_.size(), dstar_factor * dstar_ * est->measurement.det_H);
       auto cmd = servo::imageBasedLaw(s_, s_star_, Z_, {.lambda = lambda_});
       if (!cmd.ok()) {
         out.failure = cmd.message;
@@ -84,7 +86,9 @@ ControlOutput Controller::update(const Correspondences& obs, const PlaneEstimate
     }
     default: break;
   }
-  auto task = servo::twoHalfDTask(est->measurement, task_options_);  // (6.14)
+  servo::TaskOptions task_options = task_options_;
+  task_options.d_star *= dstar_factor;
+  auto task = servo::twoHalfDTask(est->measurement, task_options);  // (6.14)
   if (!task.ok()) {
     out.failure = "task function undefined: " + task.message;
     return out;
@@ -97,8 +101,12 @@ ControlOutput Controller::update(const Correspondences& obs, const PlaneEstimate
     return out;
   }
   auto cmd = reduced_.update(*task.value);  // (6.26)
-  if (!cmd.ok()) out.failure = "reduced law undefined: " + cmd.message;
-  else out.demand = cmd.value->nu_r;
+  if (!cmd.ok()) {
+    out.failure = "reduced law undefined: " + cmd.message;
+  } else {
+    out.demand = cmd.value->nu_r;
+    out.integral = cmd.value->pid.integral;
+  }
   return out;
 }
 

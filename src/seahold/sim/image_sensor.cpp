@@ -2,9 +2,13 @@
 
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 namespace seahold::sim {
 
 namespace {
+
+constexpr int kOccluderDn = 6;  // a dark body in front of the lamp-lit seabed
 
 /// The scenario's seabed texture; with a clear strip, the albedo of |y_w| < half_width is set to
 /// the tile's mean (no texture, so no features there). For a level seabed the texture's v
@@ -26,8 +30,34 @@ scene::SeabedTexture seabedTexture(const ImageSensorOptions& o) {
 ImageSensor::ImageSensor(const ImageSensorOptions& options)
     : options_(options), renderer_(options.render, seabedTexture(options)), tracker_(options.tracker) {}
 
-const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rng) {
-  renderer_.render(wMc, frame_, options_.sensor_noise ? &rng : nullptr, t_s);
+const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rng, const FrameFaults& faults) {
+  if (!faults.frozen || frame_.empty()) {
+    const double snow = faults.snow_factor;
+    const scene::Renderer* renderer = &renderer_;
+    if (faults.lamp_factor != 1.0 || snow > 0) {
+      if (!faulty_renderer_ || faulty_lamp_ != faults.lamp_factor || faulty_snow_ != snow) {
+        scene::RenderOptions o = options_.render;
+        o.lamp.power_w *= faults.lamp_factor;
+        if (snow > 0) {
+          o.snow.enabled = true;
+          o.snow.density_per_m3 *= snow;
+        }
+        faulty_renderer_ = std::make_unique<scene::Renderer>(o, renderer_.texture());
+        faulty_lamp_ = faults.lamp_factor;
+        faulty_snow_ = snow;
+      }
+      renderer = faulty_renderer_.get();
+    }
+    renderer->render(wMc, frame_, options_.sensor_noise ? &rng : nullptr, t_s);
+    if (faults.occluder_area > 0) {
+      const double W = frame_.cols, H = frame_.rows;
+      const double r = std::sqrt(faults.occluder_area * W * H / M_PI);
+      const cv::Point2d c(-r + (W + 2 * r) * faults.occluder_phase, H * (0.35 + 0.3 * faults.occluder_phase));
+      constexpr int kShift = 4;  // sub-pixel centre and radius
+      cv::circle(frame_, cv::Point(cvRound(c.x * (1 << kShift)), cvRound(c.y * (1 << kShift))),
+                 cvRound(r * (1 << kShift)), cv::Scalar(kOccluderDn), cv::FILLED, cv::LINE_AA, kShift);
+    }
+  }
   if (!tracker_.started()) tracker_.start(frame_);
   else tracker_.track(frame_);
   const auto& features = tracker_.features();

@@ -2,6 +2,7 @@
 // The chapter 5/7 sensor: the camera's rendered underwater image of the seabed at its true
 // pose, and the feature tracker on it. The first frame selects the features and is the desired
 // image; later frames give each feature's current position, or its loss and the reason.
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -22,12 +23,22 @@ struct ImageSensorOptions {
   double clear_half_width_m = 0.0;  ///< > 0: texture erased where |y_w| < this (a strip along x)
 };
 
+/// Faults of one frame (fault_schedule.hpp): applied to the rendered image before tracking.
+struct FrameFaults {
+  double lamp_factor = 1.0;    ///< lamp power x this
+  double snow_factor = 0.0;    ///< > 0: marine snow on (whatever the scenario says) at density x this
+  double occluder_area = 0.0;  ///< > 0: a dark disc of this fraction of the image area
+  double occluder_phase = 0.0; ///< its position along its crossing, [0, 1)
+  bool frozen = false;         ///< the camera repeats its last frame (no new render)
+};
+
 class ImageSensor {
  public:
   /// Builds the seabed texture (about 0.5 s for the procedural ones).
   explicit ImageSensor(const ImageSensorOptions& options);
-  /// Renders the frame at wMc (time t_s moves marine snow) and tracks it.
-  const Correspondences& observe(const Pose& wMc, double t_s, Rng& rng);
+  /// Renders the frame at wMc (time t_s moves marine snow), applies the frame faults, and tracks
+  /// it. A frozen camera gives the previous frame again (it is tracked again).
+  const Correspondences& observe(const Pose& wMc, double t_s, Rng& rng, const FrameFaults& faults = {});
   const cv::Mat& frame() const { return frame_; }
   const std::vector<tracking::Feature>& features() const { return tracker_.features(); }
   const camera::Intrinsics& intrinsics() const { return options_.render.camera; }
@@ -37,6 +48,9 @@ class ImageSensor {
  private:
   ImageSensorOptions options_;
   scene::Renderer renderer_;
+  std::unique_ptr<scene::Renderer> faulty_renderer_;  ///< lamp / snow variant, built on demand
+  double faulty_lamp_ = 1.0;
+  double faulty_snow_ = 0.0;
   tracking::Tracker tracker_;
   cv::Mat frame_;
   Correspondences obs_;

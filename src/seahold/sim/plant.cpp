@@ -1,5 +1,7 @@
 #include "seahold/sim/plant.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "seahold/rig/rig_file.hpp"
@@ -8,7 +10,7 @@
 namespace seahold::sim {
 
 Plant::Plant(const io::Scenario& sc, const vehicle::VehicleModel& model)
-    : scenario_(sc), model_(model), state_{sc.eta0, sc.nu0} {
+    : scenario_(sc), model_(model), state_{sc.eta0, sc.nu0}, jitter_rng_(Rng::stream(sc.seed, "fault.jitter")) {
   if (sc.plant == io::Plant::Rig) {
     rig::RigParams params = rig::loadRigFile(sc.rig_file);
     params.emulation.T_vs_s = sc.control.Ts;
@@ -32,7 +34,13 @@ Vec2 Plant::velocityW() const {
   return (vehicle::J1(state_.eta.tail<3>()) * state_.nu.head<3>()).head<2>();
 }
 
-double Plant::nextPeriod() { return rig_ ? rig_->nextPeriod() : scenario_.control.Ts; }
+double Plant::nextPeriod(std::optional<double> jitter_severity) {
+  constexpr double kMeanS = 0.213, kSdS = 0.115;  // R2.4
+  if (jitter_severity && *jitter_severity == 0.0) return kMeanS;
+  if (jitter_severity)
+    return std::max(scenario_.integration_step, jitter_rng_.normal(kMeanS, kSdS * *jitter_severity));
+  return rig_ ? rig_->nextPeriod() : scenario_.control.Ts;
+}
 
 std::optional<std::string> Plant::advance(const Vec4& U, const Vec3& Vc_W, double T_s) {
   if (rig_) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "seahold/core/pose.hpp"
+#include "seahold/core/random.hpp"
 #include "seahold/io/scenario.hpp"
 #include "seahold/rig/emulation.hpp"
 #include "seahold/vehicle/propagator.hpp"
@@ -24,8 +25,10 @@ class Plant {
   Pose cameraPose() const { return poseFromEta(state_.eta); }
   /// Earth-frame horizontal velocity of the carrier (the ground-truth PID's measurement).
   Vec2 velocityW() const;
-  /// Length of the next control period: T_s, or a jittered one on the rig (R2.4).
-  double nextPeriod();
+  /// Length of the next control period: T_s, or a jittered one on the rig (R2.4). Under a jitter
+  /// fault of severity s, on either plant: max(h, N(213 ms, (115 ms s)^2)), h the integration
+  /// step (the thesis's measured periods, R2.4), from the scenario's "fault.jitter" stream.
+  double nextPeriod(std::optional<double> jitter_severity = std::nullopt);
   /// Advances one period; a failure (non-finite state, a rig end limit) is returned as a sentence.
   std::optional<std::string> advance(const Vec4& U, const Vec3& Vc_W, double T_s);
 
@@ -34,6 +37,7 @@ class Plant {
   const vehicle::VehicleModel& model_;
   std::unique_ptr<rig::RigEmulation> rig_;
   vehicle::VehicleState state_;
+  Rng jitter_rng_;
   void syncFromRig();
 };
 

@@ -13,6 +13,7 @@
 #include "seahold/scene/seabed_texture.hpp"
 #include "seahold/sim/camera_video.hpp"
 #include "seahold/sim/controller.hpp"
+#include "seahold/sim/fault_schedule.hpp"
 #include "seahold/sim/image_sensor.hpp"
 #include "seahold/sim/plane_estimator.hpp"
 #include "seahold/sim/plant.hpp"
@@ -63,7 +64,7 @@ std::vector<std::string> timeseriesColumns() {
   return {"t_s",     "x_m",       "y_m",       "z_m",      "roll_rad", "pitch_rad", "yaw_rad", "u_mps",
           "v_mps",   "w_mps",     "p_radps",   "q_radps",  "r_radps",  "port",      "starboard", "gamma",
           "alpha",   "e1_x",      "e2_y",      "e3_lnZ",   "e4_thetau_x_rad", "e5_thetau_y_rad",
-          "e6_thetau_z_rad", "n_features"};
+          "e6_thetau_z_rad", "n_features", "fault", "fresh_measurement"};
 }
 
 /// Run-folder writers; absent when the run keeps no folder.
@@ -95,15 +96,46 @@ class Sensor {
                                                                  .quantise_px = sc.noise.quantise_px});
     }
   }
-  const Correspondences& observe(const Pose& wMc, double t, Rng& rng) {
-    return images_ ? images_->observe(wMc, t, rng) : points_->observe(wMc, rng);
+  /// A frozen point sensor gives its last correspondences again.
+  const Correspondences& observe(const Pose& wMc, double t, Rng& rng, const ActiveFaults& af) {
+    if (images_) {
+      const FrameFaults ff{.lamp_factor = af.lamp.value_or(1.0),
+                           .snow_factor = af.marine_snow.value_or(0.0),
+                           .occluder_area = af.occluder_area.value_or(0.0),
+                           .occluder_phase = af.occluder_phase,
+                           .frozen = af.frozen_camera};
+      return images_->observe(wMc, t, rng, ff);
+    }
+    if (af.frozen_camera && last_) return *last_;
+    last_ = &points_->observe(wMc, rng);
+    return *last_;
   }
   const ImageSensor* images() const { return images_.get(); }
 
  private:
   std::unique_ptr<PointSensor> points_;
   std::unique_ptr<ImageSensor> images_;
+  const Correspondences* last_ = nullptr;
 };
+
+/// The correspondences the estimator sees when it believes the intrinsics K_est: every current
+/// and desired pixel re-normalised with K_est (the pixels come from the true camera).
+void recalibrate(Correspondences& obs, const camera::Intrinsics& K_est) {
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    obs.m_star[i] = camera::normalisedFromPixel(K_est, obs.pixel_star[i]);
+    if (obs.visible[i]) obs.m[i] = camera::normalisedFromPixel(K_est, obs.pixel[i]);
+  }
+}
+
+/// True when b repeats a: the same features visible at the same pixels (to 1e-6 px).
+bool sameCorrespondences(const Correspondences& a, const Correspondences& b) {
+  if (a.size() != b.size() || a.num_visible != b.num_visible) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a.visible[i] != b.visible[i]) return false;
+    if (a.visible[i] && (a.pixel[i] - b.pixel[i]).cwiseAbs().maxCoeff() > 1e-6) return false;
+  }
+  return true;
+}
 
 std::string lossDetail(const Sensor& sensor) {
   if (!sensor.images()) return "";
@@ -144,7 +176,15 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   double next_flush = 1.0, next_progress = 0.0;
   const std::size_t controlled = static_cast<std::size_t>(ctl.controlled_point);
   Vec2 ctrl_star = Vec2::Zero();  // images: the desired centroid of all selected features
+  Vec2 ctrl_star_px = Vec2::Zero();
   double t = 0.0;
+
+  const FaultSchedule faults(sc.faults);
+  const bool check_repeats = tracked || !sc.noise.quantise_px;
+  Correspondences previous, calibrated;  // the last observation; a re-normalised copy
+  bool have_previous = false, have_desired = false;
+  ControlOutput held;  // the last command from a fresh measurement (zero thrust before the first)
+  const Correspondences none;
 
   for (long k = 0; !stop; ++k) {
     if (options.stop && options.stop->load()) {
@@ -153,19 +193,42 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     }
     const vehicle::VehicleState& state = plant.state();
     traj.add(t, state.eta);
+    const ActiveFaults af = faults.at(t);
 
-    // Sensor: the camera's view of the target at the true pose.
-    const Correspondences& obs = sensor.observe(plant.cameraPose(), t, noise_rng);
-    traj.min_features = traj.min_features < 0 ? obs.num_visible : std::min(traj.min_features, obs.num_visible);
-    if (k == 0 && tracked) {
-      for (const Vec2& m : obs.m_star) ctrl_star += m / static_cast<double>(obs.size());
+    // Sensor: the camera's view of the target at the true pose; nothing for a dropped frame.
+    const Correspondences* seen = nullptr;
+    if (!af.dropped_frame) {
+      seen = &sensor.observe(plant.cameraPose(), t, noise_rng, af);
+      if (af.calibration) {
+        calibrated = *seen;
+        recalibrate(calibrated, miscalibrated(sc.camera, *af.calibration));
+        seen = &calibrated;
+      }
     }
+    bool fresh = seen != nullptr && !(check_repeats && have_previous && sameCorrespondences(*seen, previous));
+    if (seen) {
+      traj.min_features = traj.min_features < 0 ? seen->num_visible : std::min(traj.min_features, seen->num_visible);
+      if (!have_desired && tracked) {
+        for (std::size_t i = 0; i < seen->size(); ++i) {
+          ctrl_star += seen->m_star[i] / static_cast<double>(seen->size());
+          ctrl_star_px += seen->pixel_star[i] / static_cast<double>(seen->size());
+        }
+      }
+      have_desired = true;
+      previous = *seen;
+      have_previous = true;
+    }
+    const Correspondences& obs = seen ? *seen : none;
 
-    // Estimator and law; a failure stops the run with its reason.
+    // Estimator and law; a failure stops the run with its reason. Without a fresh measurement
+    // the law is not run and its last command is held.
     ControlOutput control;
     const Vec2 position_error = state.eta.head<2>() - sc.eta0.head<2>();
     if (!controller.needsImage()) {
       control = controller.update(obs, nullptr, position_error, plant.velocityW());
+      fresh = true;
+    } else if (!fresh) {
+      control = held;
     } else if (obs.num_visible < 4) {
       stop = StopEvent{Status::Lost, fmt::format("fewer than 4 features in view at t = {:.1f} s ({} left{})", t,
                                                  obs.num_visible, lossDetail(sensor))};
@@ -176,42 +239,52 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       mc.clear();
       for (std::size_t i = 0; i < obs.size(); ++i)
         if (obs.visible[i]) md.push_back(obs.m_star[i]), mc.push_back(obs.m[i]);
-      const auto est = tracked ? estimator.estimate(md, mc, ctrl_star, std::nullopt, ransac_rng)
+      const Vec2 star = af.calibration
+                            ? camera::normalisedFromPixel(miscalibrated(sc.camera, *af.calibration), ctrl_star_px)
+                            : ctrl_star;
+      const auto est = tracked ? estimator.estimate(md, mc, star, std::nullopt, ransac_rng)
                                : estimator.estimate(md, mc, obs.m_star[controlled], obs.m[controlled], ransac_rng);
       if (!est) {
         stop = StopEvent{Status::Lost, fmt::format("homography estimation failed at t = {:.1f} s: {}", t, est.message())};
       } else {
-        control = controller.update(obs, &*est, position_error, plant.velocityW());
+        control = controller.update(obs, &*est, position_error, plant.velocityW(), af.dstar_factor);
+        if (!control.failure) held = control;
       }
     }
     if (control.failure)
       stop = StopEvent{Status::Lost, fmt::format("no command at t = {:.1f} s: {}", t, *control.failure)};
     const vehicle::ThrusterCommand thrust = vehicle::thrusterMapping(control.demand, {.saturate = ctl.saturation});
     pending.push_back(thrust.U);
-    const Vec4 U = pending.front();  // the command of `delay` periods ago acts now
+    Vec4 U = pending.front();  // the command of `delay` periods ago acts now
     pending.pop_front();
+    if (af.thruster_stuck) U[0] = *af.thruster_stuck;  // the port thruster
+    if (options.on_period)
+      options.on_period({.t_s = t, .fault = af.any, .fresh_measurement = fresh, .e = control.e,
+                         .integral = control.integral, .U = U});
 
     if (folder) {
-      std::array<double, 24> row{};
+      std::array<double, 26> row{};
       row[0] = t;
       for (int i = 0; i < 6; ++i) row[1 + i] = state.eta[i], row[7 + i] = state.nu[i];
       for (int i = 0; i < 4; ++i) row[13 + i] = U[i];
       for (int i = 0; i < 6; ++i) row[17 + i] = control.e[i];
       row[23] = obs.num_visible;
+      row[24] = af.any ? 1 : 0;
+      row[25] = fresh ? 1 : 0;
       folder->timeseries.row(row);
       for (std::size_t i = 0; i < obs.size(); ++i) {
         const std::array<double, 7> f{t, double(i), obs.pixel[i].x(), obs.pixel[i].y(), obs.pixel_star[i].x(),
                                       obs.pixel_star[i].y(), double(obs.visible[i])};
         folder->features.row(f);
       }
-      if (folder->video) folder->video->add(sensor.images()->frame(), obs);
+      if (folder->video && seen) folder->video->add(sensor.images()->frame(), obs);
       if (t >= next_flush) {
         folder->timeseries.flush();
         folder->features.flush();
         next_flush += 1.0;
       }
     }
-    const double T = plant.nextPeriod();
+    const double T = plant.nextPeriod(af.jitter);
     if (stop || t + T > sc.duration + 1e-9) break;
 
     // Plant: one control period under the held thrust.

@@ -6,6 +6,15 @@
 //   summary.json    outcome and figures of merit (outcome.hpp)
 // Each file is written under "<name>.partial" and renamed when complete; timeseries.csv is
 // flushed every simulated second, so a killed run keeps its rows in timeseries.csv.partial.
+//
+// Faults (io::Fault, fault_schedule.hpp) act where a real vehicle meets them: on the image, the
+// camera model the estimator believes, the law's d*, the thrusters and the period. A period
+// without a new measurement (a dropped frame, or correspondences identical to the previous
+// period's: a frozen camera) does not reach the law: the last command computed from a fresh
+// measurement is held (zero thrust before the first), the PID is not updated, and the loss checks
+// wait for the next image. timeseries.csv records each period's `fault` (0/1) and
+// `fresh_measurement` (0/1). The identity test is skipped for ideal points quantised to whole
+// pixels, where a still vehicle legitimately sees the same pixels again.
 #include <atomic>
 #include <filesystem>
 #include <functional>
@@ -16,11 +25,22 @@
 
 namespace seahold::sim {
 
+/// What the loop did in one control period, for callers that watch it (tests, campaigns).
+struct PeriodRecord {
+  double t_s = 0.0;
+  bool fault = false;             ///< a fault of the scenario was active
+  bool fresh_measurement = true;  ///< a new measurement reached the law (else the command was held)
+  Vec6 e = Vec6::Zero();          ///< the task function used
+  Vec6 integral = Vec6::Zero();   ///< the law's PID integral after the period
+  Vec4 U = Vec4::Zero();          ///< thrusters acting over the period
+};
+
 struct RunOptions {
   std::optional<std::filesystem::path> out_dir;  ///< no folder: figures of merit only
   const std::atomic<bool>* stop = nullptr;       ///< set by a signal handler: stop cleanly
   std::function<void(double t, double duration)> progress;  ///< called about once a simulated second
   Trajectory* trajectory_out = nullptr;          ///< receives the per-period pose history
+  std::function<void(const PeriodRecord&)> on_period;  ///< called once per control period
 };
 
 /// Runs the scenario to its duration or to its first stop event. Throws io::IoError when the run
