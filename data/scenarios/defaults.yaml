@@ -80,4 +80,5 @@ faults: []                   # faults injected into the loop, each {type, start 
   # calibration     the estimator's focal lengths and principal point x (1 + severity), |severity| < 0.5;
   #                 the rendering/projection keep the true camera
   # dstar           the law's d* (2.5d, ibvs) and Z_g* (2d-cog) x severity (> 0)
-  # On a missing or frozen image the controller holds its last command and leaves its PID alone.
+  # On a missing or frozen image the loop holds its last safe command (the fresh demands through a 5 s
+  # low-pass filter) and leaves the PID alone; timeseries.csv records fault and fresh_measurement.

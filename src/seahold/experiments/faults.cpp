@@ -33,6 +33,7 @@ constexpr PresetPlan kPresets[] = {
 
 constexpr double kQuickDurationS = 30.0, kQuickStartS = 10.0, kQuickFaultS = 5.0, kQuickWindowS = 10.0;
 constexpr double kStartS = 60.0;
+constexpr double kOffStationM = 0.05;  // a held run this much further off than the fault-free one is flagged
 
 std::string faultYaml(const io::Fault& f) {
   return fmt::format("faults=[{{type: {}, start: {}, duration: {}, severity: {}}}]", io::toString(f.type),
@@ -231,8 +232,9 @@ FaultsReport reproduceFaults(const FaultsOptions& options) {
   md += fmt::format(
       "Command: `seahold reproduce faults --out {}`{}. Each fault of the scenario's `faults:` section "
       "(`data/scenarios/defaults.yaml`) at three severities, injected at t = {:g} s into the image-based presets, "
-      "beside the fault-free run (`none`). On a dropped or frozen frame the law is not run: the last command "
-      "computed from a fresh image is held and the PID is left as it was. Max excursion: the largest distance from "
+      "beside the fault-free run (`none`). On a dropped or frozen frame the law is not run: the loop holds "
+      "its last safe command (the fresh periods' demand through a 5 s low-pass filter) and leaves the PID as it "
+      "was (`src/seahold/sim/run.hpp`). Max excursion: the largest distance from "
       "the station from the fault's start on (the whole run for `none`); final error: the mean position error over "
       "the final window; recovered: `held` at the end (stationary over the final window, SPEC A4). "
       "Rows: `{}`; figures of the worst cases: `scripts/plot_faults.py {}`.\n\n",
@@ -243,6 +245,9 @@ FaultsReport reproduceFaults(const FaultsOptions& options) {
   md += "\n";
   std::map<std::string, int> counts;
   for (const PresetPlan& p : kPresets) {
+    double baseline_error = 0.0;
+    for (const FaultCase& c : report.cases)
+      if (c.preset == p.name && !c.fault && c.finished) baseline_error = c.outcome.final_position_error_m.norm();
     md += fmt::format("### {} ({}, {:g} s)\n\n", p.name, p.what, options.quick ? kQuickDurationS : p.duration_s);
     md += "| fault | severity | duration | status | max excursion | final error | recovered |\n";
     md += "|---|---|---|---|---|---|---|\n";
@@ -256,6 +261,9 @@ FaultsReport reproduceFaults(const FaultsOptions& options) {
       if (c.fault) ++counts[held ? "recovered" : "not recovered"];
       std::string status = sim::toString(c.outcome.status);
       if (!held && !c.outcome.stop_reason.empty()) status += ": " + c.outcome.stop_reason;
+      const double off = c.outcome.final_position_error_m.norm() - baseline_error;
+      if (held && c.fault && off > kOffStationM)
+        status += fmt::format(", but settled {:.2f} m further from the station than the fault-free run", off);
       md += fmt::format("| {} | {} | {} | {} | {:.3f} m | {:.3f} m | {} |\n",
                         c.fault ? io::toString(c.fault->type) : "none",
                         c.fault ? (severityUnused(c.fault->type) ? "-" : io::formatNumber(c.fault->severity)) : "-",

@@ -26,6 +26,7 @@ namespace {
 
 constexpr double kDivergedDistanceM = 1e3;  // beyond any hold radius: the state is unbounded
 constexpr double kDivergedSpeed = 50.0;     // m/s or rad/s, far beyond ANGUS's thrust
+constexpr double kHoldFilterS = 5.0;        // time constant of the command held without an image (run.hpp)
 
 /// Target points in the desired camera frame, after the slope of (6.30) if any.
 std::vector<Vec3> targetPointsDesired(const io::Scenario& sc) {
@@ -183,7 +184,9 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   const bool check_repeats = tracked || !sc.noise.quantise_px;
   Correspondences previous, calibrated;  // the last observation; a re-normalised copy
   bool have_previous = false, have_desired = false;
-  ControlOutput held;  // the last command from a fresh measurement (zero thrust before the first)
+  ControlOutput held;  // the last output from a fresh measurement (zero thrust before the first)
+  Vec4 safe_demand = Vec4::Zero();  // the filtered demand held without a fresh measurement
+  bool have_safe = false;
   const Correspondences none;
 
   for (long k = 0; !stop; ++k) {
@@ -229,6 +232,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       fresh = true;
     } else if (!fresh) {
       control = held;
+      control.demand = safe_demand;
     } else if (obs.num_visible < 4) {
       stop = StopEvent{Status::Lost, fmt::format("fewer than 4 features in view at t = {:.1f} s ({} left{})", t,
                                                  obs.num_visible, lossDetail(sensor))};
@@ -248,7 +252,12 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
         stop = StopEvent{Status::Lost, fmt::format("homography estimation failed at t = {:.1f} s: {}", t, est.message())};
       } else {
         control = controller.update(obs, &*est, position_error, plant.velocityW(), af.dstar_factor);
-        if (!control.failure) held = control;
+        if (!control.failure) {
+          held = control;
+          const double a = 1.0 - std::exp(-ctl.Ts / kHoldFilterS);
+          safe_demand = have_safe ? Vec4(safe_demand + a * (control.demand - safe_demand)) : control.demand;
+          have_safe = true;
+        }
       }
     }
     if (control.failure)

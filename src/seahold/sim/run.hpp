@@ -10,9 +10,12 @@
 // Faults (io::Fault, fault_schedule.hpp) act where a real vehicle meets them: on the image, the
 // camera model the estimator believes, the law's d*, the thrusters and the period. A period
 // without a new measurement (a dropped frame, or correspondences identical to the previous
-// period's: a frozen camera) does not reach the law: the last command computed from a fresh
-// measurement is held (zero thrust before the first), the PID is not updated, and the loss checks
-// wait for the next image. timeseries.csv records each period's `fault` (0/1) and
+// period's: a frozen camera) does not reach the law: the loop holds its last safe command, the
+// demand of the fresh periods low-pass filtered, d_k = d_{k-1} + (1 - exp(-T_s / 5 s)) (u_k - d_{k-1}):
+// the thrust that balanced the current, without the limit cycle's swing that the very last
+// command may be caught in (zero thrust before the first fresh period). The PID is not updated,
+// the task function and integral recorded are the last fresh ones, and the loss checks wait for
+// the next image. timeseries.csv records each period's `fault` (0/1) and
 // `fresh_measurement` (0/1). The identity test is skipped for ideal points quantised to whole
 // pixels, where a still vehicle legitimately sees the same pixels again.
 #include <atomic>
