@@ -44,6 +44,15 @@ TEST(FaultCampaign, QuickCampaignWritesItsTableAndTheWorstRunFolders) {
   ASSERT_EQ(r.cases.size(), 20u);  // 2 presets x (none + 9 faults)
   for (const FaultCase& c : r.cases) EXPECT_TRUE(c.finished) << c.folderName();
   EXPECT_EQ(r.cases.front().outcome.status, sim::Status::Held) << r.cases.front().outcome.stop_reason;
+  // On rendered images: a dropped frame and a frozen one are both "no new measurement" (the frozen
+  // frame's tracks repeat exactly), so the loop does the same in both, and the rig holds through.
+  const FaultCase& dropped = r.cases[1];
+  const FaultCase& frozen = r.cases[2];
+  ASSERT_EQ(dropped.fault->type, io::FaultType::DroppedFrames);
+  ASSERT_EQ(frozen.fault->type, io::FaultType::FrozenCamera);
+  EXPECT_EQ(dropped.outcome.status, sim::Status::Held) << dropped.outcome.stop_reason;
+  EXPECT_EQ(frozen.outcome.final_position_error_m, dropped.outcome.final_position_error_m);
+  EXPECT_EQ(frozen.excursion_after_fault_m, dropped.excursion_after_fault_m);
   std::ifstream md(out / "reliability-faults.md");
   std::stringstream ss;
   ss << md.rdbuf();
