@@ -42,7 +42,7 @@ void BM_Estimate(benchmark::State& state) {
   const std::vector<Vec2> m_d = sensor.observe(Pose::identity(), rng).m;
   const std::vector<Vec2> m_c = sensor.observe(offStation(), rng).m;
   sim::PlaneEstimator estimator({});
-  for (auto _ : state) benchmark::DoNotOptimize(estimator.estimate(m_d, m_c, 0, rng));
+  for (auto _ : state) benchmark::DoNotOptimize(estimator.estimate(m_d, m_c, m_d[0], m_c[0], rng));
 }
 BENCHMARK(BM_Estimate);
 
@@ -52,7 +52,7 @@ void BM_Control(benchmark::State& state) {
   const std::vector<Vec2> m_d = sensor.observe(Pose::identity(), rng).m;
   const std::vector<Vec2> m_c = sensor.observe(offStation(), rng).m;
   sim::PlaneEstimator estimator({});
-  const auto est = estimator.estimate(m_d, m_c, 0, rng);
+  const auto est = estimator.estimate(m_d, m_c, m_d[0], m_c[0], rng);
   servo::ReducedTwoHalfDController law;
   for (auto _ : state) {
     const auto task = servo::twoHalfDTask(est->measurement);

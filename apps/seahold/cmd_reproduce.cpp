@@ -11,6 +11,7 @@
 #include "seahold/experiments/ch5.hpp"
 #include "seahold/experiments/ch6.hpp"
 #include "seahold/experiments/ch7.hpp"
+#include "seahold/experiments/faults.hpp"
 #include "seahold/io/atomic_file.hpp"
 
 namespace seahold::app {
@@ -39,11 +40,34 @@ void assembleReport(const std::filesystem::path& out) {
   io::writeFileAtomically(out / "reproduction.md", md);
 }
 
+/// reliability.md keeps its hand-written sections; the generated "## Faults in the loop" section
+/// (reliability-faults.md) replaces the one already there, or is appended.
+void mergeFaultsSection(const std::filesystem::path& out) {
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::string doc = slurp(out / "reliability.md");
+  const std::string heading = "\n## Faults in the loop";
+  if (const auto at = doc.find(heading); at != std::string::npos) doc.resize(at);
+  std::string section = slurp(out / "reliability-faults.md");
+  if (section.rfind("## Faults in the loop", 0) != 0) section = "## Faults in the loop\n\n" + section;
+  io::writeFileAtomically(out / "reliability.md", (doc.empty() ? "# Reliability\n" : doc) + "\n" + section);
+}
+
 void reproduceCommand(const ReproduceArgs& a) {
   prepareRunFolder(a.out);
   const bool all = a.chapter == "all";
+  if (a.chapter == "faults") {
+    const auto report =
+        experiments::reproduceFaults({.out_dir = a.out, .quick = a.quick, .jobs = a.jobs, .stop = &stopRequested()});
+    std::printf("%s\n", report.brief.c_str());
+    runPythonScript("plot_faults.py", "'" + std::string(a.out) + "'");
+    mergeFaultsSection(a.out);
+    return;
+  }
   if (!all && a.chapter != "ch3" && a.chapter != "ch5" && a.chapter != "ch6" && a.chapter != "ch7")
-    throw InputError("command line", "chapter", a.chapter, "ch3, ch5, ch6, ch7 or all");
+    throw InputError("command line", "chapter", a.chapter, "ch3, ch5, ch6, ch7, all or faults");
   if (a.chapter == "ch3" || all) {
     const auto report = experiments::reproduceCh3(std::filesystem::path(a.out));
     io::writeFileAtomically(std::filesystem::path(a.out) / "reproduction-ch3.md", report.markdown);
@@ -74,7 +98,7 @@ void reproduceCommand(const ReproduceArgs& a) {
 void registerReproduceCommand(CLI::App& app) {
   auto args = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = app.add_subcommand("reproduce", "Re-run a chapter's experiments and write its report");
-  cmd->add_option("chapter", args->chapter, "ch3 | ch5 | ch6 | ch7 | all")->required();
+  cmd->add_option("chapter", args->chapter, "ch3 | ch5 | ch6 | ch7 | all | faults")->required();
   cmd->add_option("--out", args->out, "Output folder for report.md, figures/ and runs/");
   cmd->add_option("-j,--jobs", args->jobs, "Parallel runs")->check(CLI::Range(1, 256));
   cmd->add_flag("--quick", args->quick, "Shorter runs and coarser sweeps (a smoke test, not the report)");
