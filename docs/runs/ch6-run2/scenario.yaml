@@ -3,6 +3,30 @@ description: "Ch. 6 run 2 (figs. 6.9-6.15): moderate current (-0.6, -0.2, -0.2) 
 preset: ~
 vehicle: angus003
 camera: table5.1
+plant: vehicle
+rig:
+  file: portal
+  jitter: false
+sensor: points
+seabed:
+  type: gravel
+  seed: 7
+  distance: 3.0
+  slope_deg: 0.0
+  lamp_percent: 50.0
+  exposure_gain: 1.0
+  sensor_noise: true
+  marine_snow: false
+  texture_image: ""
+  texture_size: 0.6
+  clear_half_width: 0.0
+tracker:
+  features: 20
+  window: 21
+  levels: 1
+  x84: true
+  photometric: false
+video: false
 image:
   bounded: false
   margin_px: 0
@@ -23,6 +47,7 @@ control:
   Kd: [6.0, 6.0, 1.2, 0.0, 0.0, 3.0]
   Ki: [0.1, 0.2, 0.02, 0.0, 0.0, 0.01]
   dstar: 3.0
+  Zg_star: 1.1
   controlled_point: 0
   saturation: true
   integral_limit: ~
@@ -36,3 +61,4 @@ integration_step: 0.02
 hold_radius: 2.0
 settle_window: 100.0
 seed: 1
+faults: []
