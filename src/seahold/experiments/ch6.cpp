@@ -40,14 +40,11 @@ RunRecord runPreset(const std::string& preset, const std::vector<std::string>& s
 /// Time after which axis k stays within band of its mean over the final window.
 std::optional<double> axisSettling(const sim::Trajectory& tr, int k, double window, double band = 0.01) {
   if (tr.t.empty()) return std::nullopt;
-  double mean = 0;
+  Vec3 mean = Vec3::Zero();
   int n = 0;
   for (std::size_t i = 0; i < tr.t.size(); ++i)
-    if (tr.t[i] >= tr.t.back() - window) mean += tr.position[i][k], ++n;
-  mean /= n;
-  for (std::size_t i = tr.t.size(); i-- > 0;)
-    if (std::abs(tr.position[i][k] - mean) > band) return i + 1 < tr.t.size() ? std::optional(tr.t[i + 1]) : std::nullopt;
-  return tr.t.front();
+    if (tr.t[i] >= tr.t.back() - window) mean += tr.position[i], ++n;
+  return sim::settlingTime(tr, mean / n, band, k);
 }
 
 std::string seconds(const std::optional<double>& s) { return s ? fmt::format("{:.0f} s", *s) : "never"; }

@@ -28,10 +28,8 @@ struct Ch7Run {
 
 /// Time after which |axis k - start| stays below 1 cm (the thesis's settling of fig. 7.1).
 std::optional<double> settlingToStart(const sim::Trajectory& tr, int k) {
-  for (std::size_t i = tr.t.size(); i-- > 0;)
-    if (std::abs(tr.position[i][k] - tr.position[0][k]) >= 0.01)
-      return i + 1 < tr.t.size() ? std::optional(tr.t[i + 1]) : std::nullopt;
-  return tr.t.empty() ? std::nullopt : std::optional(tr.t.front());
+  if (tr.t.empty()) return std::nullopt;
+  return sim::settlingTime(tr, tr.position.front(), 0.01, k);
 }
 
 std::string seconds(const std::optional<double>& s) { return s ? fmt::format("{:.0f} s", *s) : "never"; }

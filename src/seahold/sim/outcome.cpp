@@ -36,6 +36,15 @@ double wrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 }  // namespace
 
+std::optional<double> settlingTime(const Trajectory& traj, const Vec3& reference, double band, int axis) {
+  for (std::size_t i = traj.t.size(); i-- > 0;) {
+    const Vec3 d = traj.position[i] - reference;
+    if ((axis < 0 ? d.norm() : std::abs(d[axis])) > band)
+      return i + 1 < traj.t.size() ? std::optional<double>(traj.t[i + 1]) : std::nullopt;
+  }
+  return traj.t.empty() ? std::nullopt : std::optional<double>(traj.t.front());
+}
+
 Outcome assessOutcome(const Trajectory& traj, const Vec6& start_eta, const std::optional<StopEvent>& stop,
                       const OutcomeCriteria& criteria) {
   Outcome o;
@@ -76,15 +85,7 @@ Outcome assessOutcome(const Trajectory& traj, const Vec6& start_eta, const std::
       for (std::size_t i = 0; i < n; ++i) y[i] = traj.position[first + i][k];
       o.drift_mps = std::max(o.drift_mps, std::abs(slope(tw, y)));
     }
-    // Settling: the last time the position was outside the band around its final value.
-    std::optional<double> settled = traj.t.front();
-    for (std::size_t i = traj.t.size(); i-- > 0;) {
-      if ((traj.position[i] - mean).norm() > criteria.settle_band_m) {
-        settled = i + 1 < traj.t.size() ? std::optional<double>(traj.t[i + 1]) : std::nullopt;
-        break;
-      }
-    }
-    o.settling_time_s = settled;
+    o.settling_time_s = settlingTime(traj, mean, criteria.settle_band_m);  // around the final value
   }
   o.on_station = finite && o.final_position_error_m.norm() < criteria.on_station_m;
 

@@ -66,6 +66,11 @@ struct Outcome {
   std::string briefReport() const;
 };
 
+/// The time after which the position stays within `band` of `reference`, along one axis (0, 1, 2)
+/// or in norm (axis < 0): the first sample after the last one outside the band; nullopt when the
+/// last sample is outside, the first sample's time when none is.
+std::optional<double> settlingTime(const Trajectory& traj, const Vec3& reference, double band, int axis = -1);
+
 /// Classifies a finished (or stopped) run. start_eta is the station to hold.
 Outcome assessOutcome(const Trajectory& traj, const Vec6& start_eta, const std::optional<StopEvent>& stop,
                       const OutcomeCriteria& criteria);
