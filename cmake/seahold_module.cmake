@@ -10,8 +10,14 @@ function(seahold_module name)
 endfunction()
 
 # seahold_test(NAME SOURCES ... DEPS ...): one GoogleTest executable registered with CTest.
+# A test whose NAME matches SEAHOLD_TEST_SKIP (a regex, empty by default) is neither built nor
+# registered: the sanitizer preset uses it to leave out the long experiment reproductions.
+set(SEAHOLD_TEST_SKIP "" CACHE STRING "Regex of test executables not to build")
 function(seahold_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  if(SEAHOLD_TEST_SKIP AND name MATCHES "${SEAHOLD_TEST_SKIP}")
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
