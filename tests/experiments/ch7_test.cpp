@@ -14,7 +14,7 @@ sim::Outcome run(const std::string& preset, std::vector<std::string> sets = {}) 
 TEST(Chapter7, VisualServoingOnImagesHoldsStationForTheWeakestCurrent) {
   const sim::Outcome o = run("ch7-vs-1");
   EXPECT_EQ(o.status, sim::Status::Held) << o.stop_reason;
-  EXPECT_LT(o.final_position_error_m.norm(), 0.05);
+  EXPECT_LT(o.final_position_error_m.value().norm(), 0.05);
   EXPECT_LT(o.max_excursion_m, 0.3);
   EXPECT_GE(o.min_features, 4);
 }
@@ -33,7 +33,7 @@ TEST(Chapter7, GroundTruthPidNeedsMoreSwayThrustThanTheModelHas) {
   EXPECT_EQ(saturated.status, sim::Status::Lost);
   const sim::Outcome free = run("ch7-gt-pid-unsaturated");
   EXPECT_EQ(free.status, sim::Status::Held) << free.stop_reason;
-  EXPECT_LT(free.final_position_error_m.norm(), 0.1);
+  EXPECT_LT(free.final_position_error_m.value().norm(), 0.1);
 }
 
 }  // namespace

@@ -64,7 +64,7 @@ TEST(Faults, DroppedFramesHoldTheCommandAndLeaveThePidAlone) {
   ASSERT_NE(after, rec.end());
   EXPECT_TRUE(after->fresh_measurement);
   EXPECT_NE(after->integral, (after - 1)->integral);
-  EXPECT_LT(o.final_position_error_m.norm(), 0.06);
+  EXPECT_LT(o.final_position_error_m.value().norm(), 0.06);
 }
 
 TEST(Faults, FrozenCameraIsNoticedAsNoNewMeasurement) {
@@ -91,7 +91,7 @@ TEST(Faults, PortThrusterStuckAtZeroOnRun1IsReported) {
   // The starboard thruster and the vertical ones still hold it (run 1's current is weak), but
   // off station: the outcome reports the loss of a thruster as a larger residual and excursion.
   EXPECT_EQ(o.status, Status::Held) << o.stop_reason;
-  EXPECT_GT(o.final_position_error_m.norm(), 2.0 * nominal.final_position_error_m.norm());
+  EXPECT_GT(o.final_position_error_m.value().norm(), 2.0 * nominal.final_position_error_m.value().norm());
   EXPECT_GT(o.max_excursion_m, nominal.max_excursion_m);
 }
 

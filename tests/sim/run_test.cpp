@@ -21,7 +21,7 @@ TEST(ClosedLoop, Run1IsHeld) {
   EXPECT_LT(o.max_excursion_m, 0.5);
   EXPECT_EQ(o.min_features, 5);
   // A9: the station offset is d* tan(tilt): a few centimetres under this current, not metres.
-  EXPECT_LT(o.final_position_error_m.norm(), 0.06);
+  EXPECT_LT(o.final_position_error_m.value().norm(), 0.06);
 }
 
 TEST(ClosedLoop, CurrentBeyondThrustCapacityIsNotHeld) {
@@ -34,11 +34,11 @@ TEST(ClosedLoop, TiltCompensatedTaskRemovesTheStationOffsetOfRun2) {
   const Outcome thesis = runScenario(preset("ch6-run2"));
   const Outcome comp = runScenario(preset("ch6-run2-tilt-compensated"));
   ASSERT_EQ(comp.status, Status::Held) << comp.stop_reason;
-  EXPECT_LT(comp.final_position_error_m.norm(), 0.01);  // mean over the last 100 s
+  EXPECT_LT(comp.final_position_error_m.value().norm(), 0.01);  // mean over the last 100 s
   // The thesis task settles about d* tan(pitch) behind the start (A9: about -14 cm in X).
-  const double pitch = thesis.final_orientation_error_deg.y() * M_PI / 180.0;
-  EXPECT_NEAR(thesis.final_position_error_m.x(), -3.0 * std::tan(pitch), 0.02);
-  EXPECT_LT(thesis.final_position_error_m.x(), -0.1);
+  const double pitch = thesis.final_orientation_error_deg.value().y() * M_PI / 180.0;
+  EXPECT_NEAR(thesis.final_position_error_m.value().x(), -3.0 * std::tan(pitch), 0.02);
+  EXPECT_LT(thesis.final_position_error_m.value().x(), -0.1);
 }
 
 TEST(ClosedLoop, NoCurrentMeansNoMotion) {

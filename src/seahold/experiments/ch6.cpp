@@ -20,6 +20,7 @@ namespace {
 struct RunRecord {
   sim::Outcome outcome;
   sim::Trajectory traj;
+  double settle_window = 0.0, settle_dwell = 0.0;  ///< of the scenario run (A4)
 };
 
 RunRecord runPreset(const std::string& preset, const std::vector<std::string>& sets, const fs::path& folder,
@@ -27,7 +28,7 @@ RunRecord runPreset(const std::string& preset, const std::vector<std::string>& s
   io::ScenarioRequest req{.preset = preset, .sets = sets};
   if (opt.quick) req.sets.push_back("duration=200");
   const io::Scenario sc = io::loadScenario(req);
-  RunRecord r;
+  RunRecord r{.settle_window = sc.settle_window, .settle_dwell = sc.settle_dwell};
   sim::RunOptions ro{.stop = opt.stop, .trajectory_out = &r.traj};
   if (!folder.empty()) {
     fs::create_directories(folder);
@@ -37,18 +38,22 @@ RunRecord runPreset(const std::string& preset, const std::vector<std::string>& s
   return r;
 }
 
-/// Time after which axis k stays within band of its mean over the final window.
-std::optional<double> axisSettling(const sim::Trajectory& tr, int k, double window, double band = 0.01) {
-  if (tr.t.empty()) return std::nullopt;
+/// Time after which axis k stays within band of its mean over the final window, for at least the
+/// settle dwell (A4); none for a run without a steady state.
+std::optional<double> axisSettling(const RunRecord& r, int k, double window, double dwell, double band = 0.01) {
+  const sim::Trajectory& tr = r.traj;
+  if (tr.t.empty() || !r.outcome.final_position_error_m) return std::nullopt;
   Vec3 mean = Vec3::Zero();
   int n = 0;
   for (std::size_t i = 0; i < tr.t.size(); ++i)
     if (tr.t[i] >= tr.t.back() - window) mean += tr.position[i], ++n;
-  return sim::settlingTime(tr, mean / n, band, k);
+  return sim::settlingTime(tr, mean / n, band, k, dwell);
 }
 
 std::string seconds(const std::optional<double>& s) { return s ? fmt::format("{:.0f} s", *s) : "never"; }
 std::string mm(double m) { return fmt::format("{:+.1f} mm", m * 1e3); }
+/// A steady-state component, or "-" for a run that has none (lost, diverged, interrupted).
+std::string mm(const std::optional<Vec3>& v, int k) { return v ? mm((*v)[k]) : "-"; }
 
 /// Mean and s.d. of each axis error and of the heading, from sample `from` on (T10).
 struct Deviation {
@@ -95,17 +100,19 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   sweep.stop = opt.stop;
   fs::create_directories(opt.out_dir / "sweep-ch6");
   const SweepResult swept = runSweep(sweep, opt.out_dir / "sweep-ch6");
-  int held = 0, on_station = 0;
+  int held = 0, on_station = 0, never_settled = 0;
   double worst_settle = 0, worst_residual = 0;
   std::string failures;
   for (const auto& r : swept.runs) {
     if (!r.finished) continue;
     if (r.outcome.status == sim::Status::Held) ++held;
-    else failures += fmt::format(" ({:.1f}, {:.1f}, {:.1f}): {};", r.values[0], r.values[1], r.values[2],
-                                 r.outcome.stop_reason);
+    else failures += fmt::format(" ({:.1f}, {:.1f}, {:.1f}) {}: {};", r.values[0], r.values[1], r.values[2],
+                                 sim::toString(r.outcome.status), r.outcome.stop_reason);
+    if (r.outcome.status == sim::Status::Held && !r.outcome.settling_time_s) ++never_settled;
     if (r.outcome.on_station) ++on_station;
     if (r.outcome.settling_time_s) worst_settle = std::max(worst_settle, *r.outcome.settling_time_s);
-    worst_residual = std::max(worst_residual, r.outcome.final_position_error_m.norm());
+    if (r.outcome.final_position_error_m)
+      worst_residual = std::max(worst_residual, r.outcome.final_position_error_m->norm());
   }
   const auto model = io::loadVehicleFile(io::loadScenario({.preset = "ch6-run1"}).vehicle_file);
   const vehicle::CurrentCapacity cap = vehicle::currentCapacity(*model);
@@ -131,7 +138,9 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   md += "| | thesis | seahold |\n|---|---|---|\n";
   md += fmt::format("| runs held | all 176 return and stay | {} of {} held, {} within 1 cm of the start |\n", held,
                     swept.runs.size(), on_station);
-  md += fmt::format("| slowest settling (to 1 cm of final) | up to ~150 s | {:.0f} s |\n", worst_settle);
+  md += fmt::format("| slowest settling (to 1 cm of final, for 30 s) | up to ~150 s | {:.0f} s ({} held runs never "
+                    "settle) |\n",
+                    worst_settle, never_settled);
   md += fmt::format("| largest residual offset | millimetres | {:.1f} mm (A9) |\n", worst_residual * 1e3);
   md += fmt::format("| first failing X_c (Y_c = Z_c = 0) | below -1 m/s | {} m/s (static capacity {:.2f} m/s) |\n",
                     firstFailure(bx), cap.negative[0].speed);
@@ -154,13 +163,16 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
       const std::string folder = scheme == "2.5d" ? name : name + "-tilt-compensated";
       const RunRecord r = runPreset(name, {"control.scheme=" + scheme}, runs / folder, opt);
       const auto& o = r.outcome;
-      const double roll = o.final_orientation_error_deg.x() * M_PI / 180, pitch = o.final_orientation_error_deg.y() * M_PI / 180;
-      md += fmt::format("| {} | {} | {} | {} | {} | {:.1f} mm | {}, {}, {} | {:+.2f}, {:+.2f} deg | {}, {} |\n", run,
-                        currents[run - 1], scheme, sim::toString(o.status), seconds(o.settling_time_s),
-                        o.limit_cycle_m * 1e3,
-                        mm(o.final_position_error_m.x()), mm(o.final_position_error_m.y()),
-                        mm(o.final_position_error_m.z()), o.final_orientation_error_deg.x(),
-                        o.final_orientation_error_deg.y(), mm(-3.0 * std::tan(pitch)), mm(3.0 * std::tan(roll)));
+      std::string tilt = "-", offset = "-";
+      if (const auto& att = o.final_orientation_error_deg) {
+        const double roll = att->x() * M_PI / 180, pitch = att->y() * M_PI / 180;
+        tilt = fmt::format("{:+.2f}, {:+.2f} deg", att->x(), att->y());
+        offset = mm(-3.0 * std::tan(pitch)) + ", " + mm(3.0 * std::tan(roll));
+      }
+      md += fmt::format("| {} | {} | {} | {} | {} | {:.1f} mm | {}, {}, {} | {} | {} |\n", run, currents[run - 1],
+                        scheme, sim::toString(o.status), seconds(o.settling_time_s), o.limit_cycle_m * 1e3,
+                        mm(o.final_position_error_m, 0), mm(o.final_position_error_m, 1),
+                        mm(o.final_position_error_m, 2), tilt, offset);
       brief += fmt::format("run {} {}: {}\n", run, scheme, sim::toString(o.status));
     }
   }
@@ -168,10 +180,12 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
         "roll, -0.02 deg pitch. With the printed model the vehicle tilts by degrees under the current (A9), the "
         "integral action zeroes the controlled point's image error, and the station offset follows d* tan(tilt) "
         "(last column: x = -d* tan(pitch), y = +d* tan(roll)). The tilt-compensated task removes it.\n\n"
-        "Settling is the time after which the position stays within 1 cm of its final mean (A4). The high surge "
+        "Settling is the time after which the position stays within 1 cm of its final mean (A4), counted only if "
+        "it then stays there for the settle dwell (30 s): an in-band last sample alone is `never`. The high surge "
         "gains make the thrusters ring (the thesis's figs. 6.6 and 6.23); where that limit cycle is 2 cm or more "
-        "peak to peak the position never stays in the 1 cm band, and the settling time is the end of the run or "
-        "`never`. The thesis read its 50-150 s from the plots' envelopes.\n\n";
+        "peak to peak the position never stays in the 1 cm band, and the settling time is `never`. A limit cycle "
+        "over 10 cm peak to peak makes the run `oscillating` rather than `held`. The thesis read its 50-150 s from "
+        "the plots' envelopes.\n\n";
 
   md += "Figures (as figs. 6.2-6.8): ";
   for (const char* fig : {"position_error", "orientation_error", "task_translation", "task_rotation", "thrusters",
@@ -186,8 +200,9 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   const RunRecord slow = runPreset("ch6-slow-pid", {}, runs / "ch6-slow-pid", opt);
   const RunRecord bounded = runPreset("ch6-slow-pid-bounded", {}, runs / "ch6-slow-pid-bounded", opt);
   md += "### T8: slow PID (R6.3 c)\n\n| | thesis | seahold |\n|---|---|---|\n";
-  md += fmt::format("| settling of X, fast PID | 75 s | {} |\n", seconds(axisSettling(fast.traj, 0, 100)));
-  md += fmt::format("| settling of X, slow PID | 160 s | {} |\n", seconds(axisSettling(slow.traj, 0, 100)));
+  const double window = fast.settle_window, dwell = fast.settle_dwell;
+  md += fmt::format("| settling of X, fast PID | 75 s | {} |\n", seconds(axisSettling(fast, 0, window, dwell)));
+  md += fmt::format("| settling of X, slow PID | 160 s | {} |\n", seconds(axisSettling(slow, 0, window, dwell)));
   md += fmt::format("| largest excursion fast / slow | - | {:.3f} / {:.3f} m |\n", fast.outcome.max_excursion_m,
                     slow.outcome.max_excursion_m);
   md += fmt::format("| slow PID on a 512 x 512 image | two features leave the view | {}: {} |\n\n",
@@ -206,8 +221,8 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
     const RunRecord quant = runPreset("ch6-run1", sets, {}, opt);
     auto cell = [](const sim::Outcome& o) {
       if (o.status == sim::Status::Held)
-        return fmt::format("held, {}, {}, {}", mm(o.final_position_error_m.x()), mm(o.final_position_error_m.y()),
-                           mm(o.final_position_error_m.z()));
+        return fmt::format("held, {}, {}, {}", mm(o.final_position_error_m, 0), mm(o.final_position_error_m, 1),
+                           mm(o.final_position_error_m, 2));
       return fmt::format("{} ({})", sim::toString(o.status), o.stop_reason);
     };
     md += fmt::format("| {} deg | {} | {} |\n", slope, cell(exact.outcome), cell(quant.outcome));

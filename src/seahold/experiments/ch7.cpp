@@ -26,10 +26,11 @@ struct Ch7Run {
   std::string label;              ///< the run folder and table name (the preset's when empty)
 };
 
-/// Time after which |axis k - start| stays below 1 cm (the thesis's settling of fig. 7.1).
-std::optional<double> settlingToStart(const sim::Trajectory& tr, int k) {
+/// Time after which |axis k - start| stays below 1 cm (the thesis's settling of fig. 7.1) for at
+/// least the settle dwell (A4).
+std::optional<double> settlingToStart(const sim::Trajectory& tr, int k, double dwell) {
   if (tr.t.empty()) return std::nullopt;
-  return sim::settlingTime(tr, tr.position.front(), 0.01, k);
+  return sim::settlingTime(tr, tr.position.front(), 0.01, k, dwell);
 }
 
 std::string seconds(const std::optional<double>& s) { return s ? fmt::format("{:.0f} s", *s) : "never"; }
@@ -52,7 +53,7 @@ Ch7Report reproduceCh7(const Ch7Options& opt) {
     tbb::parallel_for(std::size_t{0}, runs.size(), [&](std::size_t i) {
       if (runs[i].label.empty()) runs[i].label = runs[i].preset;
       io::ScenarioRequest req{.preset = runs[i].preset, .sets = runs[i].sets};
-      if (opt.quick) req.sets.push_back("duration=60");
+      if (opt.quick) req.sets.insert(req.sets.end(), {"duration=60", "settle_window=30"});
       const io::Scenario sc = io::loadScenario(req);
       const fs::path folder = opt.out_dir / "runs" / runs[i].label;
       fs::create_directories(folder);
@@ -65,18 +66,24 @@ Ch7Report reproduceCh7(const Ch7Options& opt) {
         "the loop through rendered 512 x 512 images of gravel 1.1 m below the camera, the tracker (20 features, "
         "13 x 13, one level, X84 on), a RANSAC homography for Z_g = Z_g* det H (7.7), the centre-of-gravity law "
         "(7.6) with the restoring sign (A10), one period of delay, and the rig of chapter 3 carrying the camera. "
-        "Errors are the mean over the last 100 s, minus the start.\n\n";
+        "Errors are the mean over the last 100 s, minus the start; settling counts only if the error then stays under "
+        "1 cm for 30 s (A4); a lost run has neither (`-`).\n\n";
   md += "| run | current (m/s) | thesis | status | settling x / y (error < 1 cm) | steady-state error x, y | "
         "limit cycle | fewest features | stop reason |\n|---|---|---|---|---|---|---|---|---|\n";
   std::string brief;
   for (const auto& r : runs) {
     const io::Scenario sc = io::loadScenario({.preset = r.preset});
     const auto& o = r.outcome;
-    md += fmt::format("| {} | ({:.1f}, {:.1f}) | {} | {} | {} / {} | {:+.1f} mm, {:+.1f} mm | {:.1f} mm | {} | {} |\n",
-                      r.label, sc.current_W.x(), sc.current_W.y(), r.thesis, sim::toString(o.status),
-                      seconds(settlingToStart(r.traj, 0)), seconds(settlingToStart(r.traj, 1)),
-                      o.final_position_error_m.x() * 1e3, o.final_position_error_m.y() * 1e3, o.limit_cycle_m * 1e3,
-                      o.min_features, o.stop_reason);
+    // A lost, diverged or interrupted run has neither a settling time nor a steady-state error.
+    std::string settling = "-", error = "-";
+    if (const auto& e = o.final_position_error_m) {
+      settling = seconds(settlingToStart(r.traj, 0, sc.settle_dwell)) + " / " +
+                 seconds(settlingToStart(r.traj, 1, sc.settle_dwell));
+      error = fmt::format("{:+.1f} mm, {:+.1f} mm", e->x() * 1e3, e->y() * 1e3);
+    }
+    md += fmt::format("| {} | ({:.1f}, {:.1f}) | {} | {} | {} | {} | {:.1f} mm | {} | {} |\n", r.label,
+                      sc.current_W.x(), sc.current_W.y(), r.thesis, sim::toString(o.status), settling, error,
+                      o.limit_cycle_m * 1e3, o.min_features, o.stop_reason);
     brief += fmt::format("{}: {}\n", r.label, sim::toString(o.status));
   }
   md += "\nT11: with saturated thrusters the ground-truth PID cannot hold (0.2, 0.5) m/s: the sway drag "

@@ -86,6 +86,12 @@ bool worse(const FaultCase& a, const FaultCase& b) {
   return a.excursion_after_fault_m > b.excursion_after_fault_m;
 }
 
+/// |mean position error| over the final window; nullopt for a run without a steady state.
+std::optional<double> finalError(const sim::Outcome& o) {
+  if (!o.final_position_error_m) return std::nullopt;
+  return o.final_position_error_m->norm();
+}
+
 std::string csvText(std::string s) {
   std::replace(s.begin(), s.end(), ',', ';');
   std::replace(s.begin(), s.end(), '\n', ' ');
@@ -218,7 +224,7 @@ FaultsReport reproduceFaults(const FaultsOptions& options) {
         c.outcome.status == sim::Status::Held ? "1" : "0",
         io::formatNumber(c.outcome.max_excursion_m),
         io::formatNumber(c.excursion_after_fault_m),
-        io::formatNumber(c.outcome.final_position_error_m.norm()),
+        finalError(c.outcome) ? io::formatNumber(*finalError(c.outcome)) : "",
         std::to_string(c.outcome.min_features),
         fig ? c.folderName() : "",
         csvText(c.outcome.stop_reason)};
@@ -236,7 +242,8 @@ FaultsReport reproduceFaults(const FaultsOptions& options) {
       "its last safe command (the fresh periods' demand through a 5 s low-pass filter) and leaves the PID as it "
       "was (`src/seahold/sim/run.hpp`). Max excursion: the largest distance from "
       "the station from the fault's start on (the whole run for `none`); final error: the mean position error over "
-      "the final window; recovered: `held` at the end (stationary over the final window, SPEC A4). "
+      "the final window (`-` for a lost, diverged or interrupted run, which has no steady state); recovered: `held` "
+      "at the end (stationary over the final window, SPEC A4). "
       "Rows: `{}`; figures of the worst cases: `scripts/plot_faults.py {}`.\n\n",
       options.out_dir.string(), options.quick ? " (quick: 30 s runs, the fault at 10 s for 5 s)" : "",
       options.quick ? kQuickStartS : kStartS, (dir / "results.csv").string(), options.out_dir.string());
@@ -247,7 +254,7 @@ FaultsReport reproduceFaults(const FaultsOptions& options) {
   for (const PresetPlan& p : kPresets) {
     double baseline_error = 0.0;
     for (const FaultCase& c : report.cases)
-      if (c.preset == p.name && !c.fault && c.finished) baseline_error = c.outcome.final_position_error_m.norm();
+      if (c.preset == p.name && !c.fault && c.finished) baseline_error = finalError(c.outcome).value_or(0.0);
     md += fmt::format("### {} ({}, {:g} s)\n\n", p.name, p.what, options.quick ? kQuickDurationS : p.duration_s);
     md += "| fault | severity | duration | status | max excursion | final error | recovered |\n";
     md += "|---|---|---|---|---|---|---|\n";
@@ -261,14 +268,15 @@ FaultsReport reproduceFaults(const FaultsOptions& options) {
       if (c.fault) ++counts[held ? "recovered" : "not recovered"];
       std::string status = sim::toString(c.outcome.status);
       if (!held && !c.outcome.stop_reason.empty()) status += ": " + c.outcome.stop_reason;
-      const double off = c.outcome.final_position_error_m.norm() - baseline_error;
+      const std::optional<double> error = finalError(c.outcome);
+      const double off = error.value_or(0.0) - baseline_error;
       if (held && c.fault && off > kOffStationM)
         status += fmt::format(", but settled {:.2f} m further from the station than the fault-free run", off);
-      md += fmt::format("| {} | {} | {} | {} | {:.3f} m | {:.3f} m | {} |\n",
+      md += fmt::format("| {} | {} | {} | {} | {:.3f} m | {} | {} |\n",
                         c.fault ? io::toString(c.fault->type) : "none",
                         c.fault ? (severityUnused(c.fault->type) ? "-" : io::formatNumber(c.fault->severity)) : "-",
                         c.fault ? fmt::format("{:g} s", c.fault->duration_s) : "-", status,
-                        c.excursion_after_fault_m, c.outcome.final_position_error_m.norm(), held ? "yes" : "no");
+                        c.excursion_after_fault_m, error ? fmt::format("{:.3f} m", *error) : "-", held ? "yes" : "no");
     }
     md += "\n";
   }

@@ -58,8 +58,8 @@ std::vector<std::string> resultCells(const std::vector<double>& values, const si
   cells.push_back(sim::toString(o.status));
   cells.push_back(o.on_station ? "true" : "false");
   cells.push_back(o.settling_time_s ? io::formatNumber(*o.settling_time_s) : "");
-  for (int k = 0; k < 3; ++k) cells.push_back(io::formatNumber(o.final_position_error_m[k]));
-  for (int k = 0; k < 3; ++k) cells.push_back(io::formatNumber(o.final_orientation_error_deg[k]));
+  for (const auto& v : {o.final_position_error_m, o.final_orientation_error_deg})  // empty: no steady state
+    for (int k = 0; k < 3; ++k) cells.push_back(v ? io::formatNumber((*v)[k]) : "");
   for (double v : {o.max_excursion_m, o.limit_cycle_m, o.drift_mps}) cells.push_back(io::formatNumber(v));
   cells.push_back(std::to_string(o.min_features));
   cells.push_back(io::formatNumber(o.sim_time_s));

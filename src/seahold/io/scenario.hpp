@@ -135,6 +135,8 @@ struct Scenario {
   double integration_step = 0.01;
   double hold_radius = 2.0;
   double settle_window = 100.0;
+  double settle_dwell = 30.0;      ///< settling counts only if the band then holds this long, s
+  double max_limit_cycle = 0.10;   ///< peak to peak over the final window beyond which a run oscillates, m
   std::uint64_t seed = 1;
   std::vector<Fault> faults;  ///< in file order
 

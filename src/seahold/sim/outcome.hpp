@@ -1,14 +1,27 @@
 #pragma once
 // How a closed-loop run ended, and its figures of merit (SPEC A4).
 //
-//  held      the run reached its duration and, over the final window (settle_window, 100 s by
-//            default), the mean position drifts less than 1 mm/s (least-squares slope of each
-//            axis), with the target in view and at least 4 features. A limit cycle is allowed
-//            and reported as limit_cycle_m (largest peak-to-peak position over that window).
-//  lost      the target left the view, fewer than 4 features remained, the vehicle was carried
-//            beyond the hold radius, or it was still drifting at the end.
-//  diverged  non-finite or unbounded state.
+//  held         the run lasted at least the final window (settle_window, 100 s by default) and,
+//               over that window, the mean position drifts less than 1 mm/s (least-squares slope
+//               of each axis) and the limit cycle (largest peak-to-peak position of any axis)
+//               stays within max_limit_cycle (0.10 m), with the target in view and at least 4
+//               features.
+//  oscillating  as held, but the limit cycle exceeds max_limit_cycle.
+//  undecided    the run ended (at its duration) before one final window had passed: it cannot
+//               be judged stationary.
+//  lost         the target left the view, fewer than 4 features remained, the vehicle was carried
+//               beyond the hold radius, or it was still drifting at the end.
+//  diverged     non-finite or unbounded state.
 //  interrupted  the user stopped the run (SIGINT / SIGTERM); the figures cover what ran.
+//
+// Settling time: the start of the final stretch in which the position stays within 1 cm (norm)
+// of its mean over the final window, counted only if that stretch lasts at least settle_dwell
+// (30 s by default); otherwise `never` (nullopt), so an in-band final sample alone never counts.
+// Held, oscillating and undecided runs report it and the steady-state error (the mean over the
+// window the stop reason names, minus the start); lost, diverged and interrupted runs report
+// neither (nullopt: `null` in summary.json, an empty cell in results.csv).
+#include <cstddef>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,7 +30,7 @@
 
 namespace seahold::sim {
 
-enum class Status { Held, Lost, Diverged, Interrupted };
+enum class Status { Held, Oscillating, Undecided, Lost, Diverged, Interrupted };
 std::string toString(Status s);
 
 /// Why the loop stopped before its duration (nullopt: it ran to the end).
@@ -26,7 +39,8 @@ struct StopEvent {
   std::string reason;
 };
 
-/// Position and attitude of every control period, for the figures of merit.
+/// Position and attitude of every control period. Only kept when a caller asks for it
+/// (RunOptions::trajectory_out); the run itself streams into an OutcomeAccumulator.
 struct Trajectory {
   std::vector<double> t;
   std::vector<Vec3> position;  ///< Earth frame, m
@@ -40,10 +54,12 @@ struct Trajectory {
 };
 
 struct OutcomeCriteria {
-  double settle_window_s = 100.0;
+  double settle_window_s = 100.0;  ///< the final window judged
+  double settle_dwell_s = 30.0;    ///< settling counts only if the band then holds this long
   double max_drift_mps = 1e-3;
-  double settle_band_m = 0.01;     ///< settling: stays within 1 cm of its final value
-  double on_station_m = 0.01;      ///< on_station: residual under 1 cm
+  double max_limit_cycle_m = 0.10;  ///< peak to peak, any axis, over the final window
+  double settle_band_m = 0.01;      ///< settling: stays within 1 cm of its final value
+  double on_station_m = 0.01;       ///< on_station: residual under 1 cm
 };
 
 struct Outcome {
@@ -51,8 +67,8 @@ struct Outcome {
   std::string stop_reason;
   bool on_station = false;
   std::optional<double> settling_time_s;
-  Vec3 final_position_error_m = Vec3::Zero();     ///< mean over the final window, minus start
-  Vec3 final_orientation_error_deg = Vec3::Zero();
+  std::optional<Vec3> final_position_error_m;       ///< mean over the final window, minus start
+  std::optional<Vec3> final_orientation_error_deg;  ///< the same for roll, pitch, yaw
   double max_excursion_m = 0.0;
   double limit_cycle_m = 0.0;
   double drift_mps = 0.0;        ///< largest |slope| of position over the final window
@@ -67,15 +83,83 @@ struct Outcome {
 };
 
 /// The time after which the position stays within `band` of `reference`, along one axis (0, 1, 2)
-/// or in norm (axis < 0): the first sample after the last one outside the band; nullopt when the
-/// last sample is outside, the first sample's time when none is.
-std::optional<double> settlingTime(const Trajectory& traj, const Vec3& reference, double band, int axis = -1);
+/// or in norm (axis < 0): the first sample after the last one outside the band (the first
+/// sample's time when none is), provided the trajectory then lasts at least `dwell` seconds;
+/// nullopt otherwise (always when the last sample is outside).
+std::optional<double> settlingTime(const Trajectory& traj, const Vec3& reference, double band, int axis = -1,
+                                   double dwell = 0.0);
 
-/// Classifies a finished (or stopped) run. start_eta is the station to hold.
+/// The figures of merit of a run, streamed one control period at a time in memory that does not
+/// grow with the run's length:
+///  - running maximum excursion and fewest features;
+///  - the samples of the final settle_window seconds (drift, limit cycle, mean, attitude), at
+///    most settle_window / (shortest period) + 1 of them;
+///  - for the settling time, whose reference (the final mean) is known only at the end, at most
+///    `max_buckets` time buckets, each with its samples' time span and per-axis min/max box.
+///    A bucket holds 2^k consecutive samples: when the list is full, neighbours are merged in
+///    pairs and k grows, so a run of N samples has a resolution of 2^ceil(log2(N / max_buckets))
+///    periods (one period, i.e. exact, up to max_buckets samples: an hour at T_s = 0.2 s with the
+///    default). A bucket counts as inside the band when its box's farthest corner from the
+///    reference is; the samples of the final window are judged one by one. The settling time is
+///    then exact when the last sample outside the band lies in the final window, and otherwise
+///    the start of the bucket after the last bucket outside: never earlier than the exact
+///    value, and later by at most that bucket's span where the box is no wider than its samples'
+///    spread from the reference (one axis, or one sample per bucket).
+class OutcomeAccumulator {
+ public:
+  static constexpr std::size_t kDefaultBuckets = 32768;
+
+  /// start_eta: the station to hold. max_buckets: even, at least 2.
+  OutcomeAccumulator(const Vec6& start_eta, const OutcomeCriteria& criteria,
+                     std::size_t max_buckets = kDefaultBuckets);
+
+  /// One control period's pose.
+  void add(double t, const Vec6& eta);
+  /// Features in view in a period that had a measurement.
+  void features(int n_visible);
+
+  /// Classifies the run. stop: why the loop stopped before its duration, if it did.
+  Outcome finish(const std::optional<StopEvent>& stop) const;
+
+  /// As sim::settlingTime on the full trajectory (criteria's dwell), to the resolution above.
+  std::optional<double> settlingTime(const Vec3& reference, double band, int axis = -1) const;
+  /// Mean position over the final window (nullopt before the first sample).
+  std::optional<Vec3> windowMean() const;
+
+  long samples() const { return samples_; }
+  std::size_t bucketCount() const { return buckets_.size(); }
+  std::size_t bucketCapacity() const { return max_buckets_; }
+  long periodsPerBucket() const { return per_bucket_; }
+  std::size_t windowSamples() const { return window_.size(); }
+
+ private:
+  struct Sample {
+    double t;
+    Vec3 p, a;
+  };
+  struct Bucket {
+    double t_first, t_last;
+    long n;
+    Vec3 lo, hi;
+  };
+  Vec6 start_;
+  OutcomeCriteria criteria_;
+  std::size_t max_buckets_;
+  long samples_ = 0;
+  double t_first_ = 0.0, t_last_ = 0.0;
+  bool finite_ = true;
+  double max_excursion_ = 0.0;
+  int min_features_ = -1;
+  std::deque<Sample> window_;
+  std::vector<Bucket> buckets_;
+  long per_bucket_ = 1;
+};
+
+/// Classifies a stored trajectory (through an OutcomeAccumulator). start_eta is the station.
 Outcome assessOutcome(const Trajectory& traj, const Vec6& start_eta, const std::optional<StopEvent>& stop,
                       const OutcomeCriteria& criteria);
 
-/// JSON text of summary.json (keys of the run-folder contract).
+/// JSON text of summary.json (keys of the run-folder contract; absent figures are null).
 std::string summaryJson(const Outcome& o, const std::string& scenario_name);
 
 }  // namespace seahold::sim

@@ -170,8 +170,15 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   }
 
   std::deque<Vec4> pending(static_cast<std::size_t>(ctl.delay), Vec4::Zero());  // R5.6, A13
-  Trajectory traj;
-  traj.min_features = -1;
+  OutcomeAccumulator outcome(sc.eta0, {.settle_window_s = sc.settle_window,
+                                       .settle_dwell_s = sc.settle_dwell,
+                                       .max_limit_cycle_m = sc.max_limit_cycle});
+  Trajectory* traj = options.trajectory_out;  // kept only when asked for
+  if (traj) *traj = {};
+  auto record = [&](double time, const Vec6& eta) {
+    outcome.add(time, eta);
+    if (traj) traj->add(time, eta);
+  };
   std::optional<StopEvent> stop;
   std::vector<Vec2> md, mc;
   double next_flush = 1.0, next_progress = 0.0;
@@ -195,7 +202,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       break;
     }
     const vehicle::VehicleState& state = plant.state();
-    traj.add(t, state.eta);
+    record(t, state.eta);
     const ActiveFaults af = faults.at(t);
 
     // Sensor: the camera's view of the target at the true pose; nothing for a dropped frame.
@@ -210,7 +217,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     }
     bool fresh = seen != nullptr && !(check_repeats && have_previous && sameCorrespondences(*seen, previous));
     if (seen) {
-      traj.min_features = traj.min_features < 0 ? seen->num_visible : std::min(traj.min_features, seen->num_visible);
+      outcome.features(seen->num_visible);
       if (!have_desired && tracked) {
         for (std::size_t i = 0; i < seen->size(); ++i) {
           ctrl_star += seen->m_star[i] / static_cast<double>(seen->size());
@@ -309,18 +316,17 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       stop = StopEvent{Status::Lost, fmt::format("carried beyond the hold radius of {:.2f} m at t = {:.1f} s",
                                                  sc.hold_radius, t)};
     }
-    if (stop) traj.add(t, next.eta);
+    if (stop) record(t, next.eta);
     if (options.progress && t >= next_progress) {
       options.progress(t, sc.duration);
       next_progress += 1.0;
     }
   }
 
-  if (traj.min_features < 0) traj.min_features = 0;
-  Outcome o = assessOutcome(traj, sc.eta0, stop, {.settle_window_s = sc.settle_window});
+  Outcome o = outcome.finish(stop);
+  if (traj) traj->min_features = o.min_features;
   o.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   o.realtime_factor = o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0;
-  if (options.trajectory_out) *options.trajectory_out = traj;
   if (folder) {
     folder->timeseries.close();
     folder->features.close();

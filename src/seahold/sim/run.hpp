@@ -42,7 +42,7 @@ struct RunOptions {
   std::optional<std::filesystem::path> out_dir;  ///< no folder: figures of merit only
   const std::atomic<bool>* stop = nullptr;       ///< set by a signal handler: stop cleanly
   std::function<void(double t, double duration)> progress;  ///< called about once a simulated second
-  Trajectory* trajectory_out = nullptr;          ///< receives the per-period pose history
+  Trajectory* trajectory_out = nullptr;          ///< receives the per-period pose history (else none is kept)
   std::function<void(const PeriodRecord&)> on_period;  ///< called once per control period
 };
 
