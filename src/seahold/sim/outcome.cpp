@@ -235,8 +235,8 @@ std::string Outcome::briefReport() const {
   } else {
     s += "\n  no steady state (the run did not end stationary)";
   }
-  s += fmt::format("\n  settling {} s, max excursion {:.3f} m, limit cycle {:.4f} m, min features {}",
-                   settling_time_s ? fmt::format("{:.1f}", *settling_time_s) : std::string("never"),
+  s += fmt::format("\n  settling {}, max excursion {:.3f} m, limit cycle {:.4f} m, min features {}",
+                   settling_time_s ? fmt::format("{:.1f} s", *settling_time_s) : std::string("never"),
                    max_excursion_m, limit_cycle_m, min_features);
   s += fmt::format("\n  {} periods, {:.1f} s simulated in {:.3f} s ({:.0f}x real time)", steps, sim_time_s,
                    wall_time_s, realtime_factor);
