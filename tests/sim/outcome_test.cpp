@@ -26,9 +26,9 @@ Trajectory synthetic(double duration, auto position) {
   return tr;
 }
 
-/// Streams a trajectory into an accumulator of `buckets` settling buckets.
-OutcomeAccumulator stream(const Trajectory& tr, const OutcomeCriteria& c, std::size_t buckets) {
-  OutcomeAccumulator acc(Vec6::Zero(), c, buckets);
+/// Streams a trajectory into an accumulator: `head` samples one by one, then `buckets` buckets.
+OutcomeAccumulator stream(const Trajectory& tr, const OutcomeCriteria& c, std::size_t head, std::size_t buckets) {
+  OutcomeAccumulator acc(Vec6::Zero(), c, head, buckets);
   for (std::size_t i = 0; i < tr.t.size(); ++i) {
     Vec6 eta = Vec6::Zero();
     eta.head<3>() = tr.position[i];
@@ -50,14 +50,17 @@ TEST(Outcome, DampedExponentialSettlesAtItsAnalyticTime) {
   EXPECT_NEAR(o.max_excursion_m, 0.2, 1e-12);
   EXPECT_NE(o.stop_reason.find("final 100 s"), std::string::npos) << o.stop_reason;
 
-  // Coarse buckets (8 of them hold 3001 samples in 512-period buckets): never earlier than the
-  // exact time, later by at most one bucket.
-  const OutcomeAccumulator coarse = stream(tr, {}, 8);
+  // Coarse buckets and no exact head (8 buckets hold 3001 samples in 512-period buckets): never
+  // earlier than the exact time, later by at most one bucket.
+  const OutcomeAccumulator coarse = stream(tr, {}, 0, 8);
   EXPECT_EQ(coarse.periodsPerBucket(), 512);
   const auto s = coarse.settlingTime(*coarse.windowMean(), 0.01);
   ASSERT_TRUE(s);
   EXPECT_GE(*s, *o.settling_time_s);
   EXPECT_LE(*s, *o.settling_time_s + 512 * kTs);
+  EXPECT_GT(*s, *o.settling_time_s);  // the coarse answer is not the exact one here
+  // Settling inside an exact head of 400 samples (80 s) is exact again, however coarse the rest.
+  EXPECT_EQ(stream(tr, {}, 400, 8).settlingTime(*coarse.windowMean(), 0.01), o.settling_time_s);
 }
 
 TEST(Outcome, LimitCycleWithinTheLimitIsHeldAndMeasured) {
@@ -196,7 +199,7 @@ TEST(Outcome, StopEventDecidesTheStatus) {
 TEST(OutcomeAccumulator, PerAxisSettlingMatchesTheStoredTrajectory) {
   // x settles fast, y slowly (heave and sway in the thesis's runs settle at different times).
   const auto tr = synthetic(600, [](double t) { return Vec3(0.2 * std::exp(-t / 10), 0.2 * std::exp(-t / 40), 0); });
-  const OutcomeAccumulator acc = stream(tr, {}, OutcomeAccumulator::kDefaultBuckets);
+  const OutcomeAccumulator acc = stream(tr, {}, 0, OutcomeAccumulator::kDefaultBuckets);
   EXPECT_EQ(acc.periodsPerBucket(), 1);  // 3001 samples: exact
   for (int k = 0; k < 2; ++k) {
     const auto exact = settlingTime(tr, Vec3::Zero(), 0.01, k, 30.0);
@@ -208,11 +211,13 @@ TEST(OutcomeAccumulator, PerAxisSettlingMatchesTheStoredTrajectory) {
 
 TEST(OutcomeAccumulator, MillionPeriodRunKeepsBoundedMemoryAndSettlesAsTheStoredTrajectory) {
   // 10^6 periods (55.6 h at 0.2 s): a slowly damped swing in x, and in y a step back to the station
-  // at sample 640000 (a bucket boundary at the resolution the run reaches, 32 periods).
+  // at sample 640000 (a bucket boundary at the resolution the run reaches: the 16384 samples of
+  // the exact head, then buckets of 64 periods).
   const long n = 1'000'000;
   auto position = [](long i) {
     const double t = i * kTs;
-    return Vec3(0.3 * std::exp(-t / 20000.0) * std::cos(2 * M_PI * t / 50.0), i < 640000 ? 0.05 : 0.0, 0);
+    return Vec3(0.3 * std::exp(-t / 20000.0) * std::cos(2 * M_PI * t / 50.0), i < 640000 ? 0.05 : 0.0,
+                0.2 * std::exp(-t / 20.0));
   };
   const OutcomeCriteria c;
   OutcomeAccumulator acc(Vec6::Zero(), c);
@@ -226,9 +231,10 @@ TEST(OutcomeAccumulator, MillionPeriodRunKeepsBoundedMemoryAndSettlesAsTheStored
     most_buckets = std::max(most_buckets, acc.bucketCount());
     most_window = std::max(most_window, acc.windowSamples());
   }
-  EXPECT_EQ(most_buckets, OutcomeAccumulator::kDefaultBuckets);  // filled, never beyond
+  EXPECT_EQ(most_buckets, acc.bucketCapacity());  // filled, never beyond
+  EXPECT_EQ(acc.bucketCapacity(), OutcomeAccumulator::kExactHead + OutcomeAccumulator::kDefaultBuckets);
   EXPECT_EQ(most_window, 501u);                                   // 100 s at 0.2 s, both ends
-  EXPECT_EQ(acc.periodsPerBucket(), 32);
+  EXPECT_EQ(acc.periodsPerBucket(), 64);
   EXPECT_EQ(acc.samples(), n);
 
   const Vec3 ref = *acc.windowMean();
@@ -237,26 +243,31 @@ TEST(OutcomeAccumulator, MillionPeriodRunKeepsBoundedMemoryAndSettlesAsTheStored
   ASSERT_TRUE(exact_y);
   EXPECT_NEAR(*exact_y, 640000 * kTs, 1e-6);
   EXPECT_EQ(acc.settlingTime(ref, 0.01, 1), exact_y);
+  // z: a transient at the start, settled inside the exact head: exact in any run length.
+  const auto exact_z = settlingTime(tr, ref, 0.01, 2, c.settle_dwell_s);
+  ASSERT_TRUE(exact_z);
+  EXPECT_NEAR(*exact_z, 20 * std::log(20.0), kTs);
+  EXPECT_EQ(acc.settlingTime(ref, 0.01, 2), exact_z);
   // x: the envelope 0.3 e^{-t/20000} reaches 1 cm at 20000 ln 30 = 68024 s; streamed, within a bucket.
   const auto exact_x = settlingTime(tr, ref, 0.01, 0, c.settle_dwell_s);
   const auto streamed_x = acc.settlingTime(ref, 0.01, 0);
   ASSERT_TRUE(exact_x && streamed_x);
   EXPECT_NEAR(*exact_x, 20000 * std::log(30.0), 50.0);  // a swing peak near the envelope's crossing
   EXPECT_GE(*streamed_x, *exact_x);
-  EXPECT_LE(*streamed_x, *exact_x + 32 * kTs);
+  EXPECT_LE(*streamed_x, *exact_x + 64 * kTs);
   // The norm: the later of the two, again within a bucket.
   const auto exact = settlingTime(tr, ref, 0.01, -1, c.settle_dwell_s);
   const Outcome o = acc.finish(std::nullopt);
   ASSERT_TRUE(exact && o.settling_time_s);
   EXPECT_GE(*o.settling_time_s, *exact);
-  EXPECT_LE(*o.settling_time_s, *exact + 32 * kTs);
+  EXPECT_LE(*o.settling_time_s, *exact + 64 * kTs);
   EXPECT_EQ(o.status, Status::Held) << o.stop_reason;
-  EXPECT_NEAR(o.max_excursion_m, std::hypot(0.3, 0.05), 1e-12);
+  EXPECT_NEAR(o.max_excursion_m, std::sqrt(0.3 * 0.3 + 0.05 * 0.05 + 0.2 * 0.2), 1e-12);
 }
 
 TEST(OutcomeAccumulator, RefusesAnOddBucketCount) {
-  EXPECT_THROW(OutcomeAccumulator(Vec6::Zero(), {}, 7), std::invalid_argument);
-  EXPECT_THROW(OutcomeAccumulator(Vec6::Zero(), {}, 0), std::invalid_argument);
+  EXPECT_THROW(OutcomeAccumulator(Vec6::Zero(), {}, 0, 7), std::invalid_argument);
+  EXPECT_THROW(OutcomeAccumulator(Vec6::Zero(), {}, 16, 0), std::invalid_argument);
 }
 
 }  // namespace

@@ -53,8 +53,8 @@ std::optional<double> settlingTime(const Trajectory& traj, const Vec3& reference
 }
 
 OutcomeAccumulator::OutcomeAccumulator(const Vec6& start_eta, const OutcomeCriteria& criteria,
-                                       std::size_t max_buckets)
-    : start_(start_eta), criteria_(criteria), max_buckets_(max_buckets) {
+                                       std::size_t exact_head, std::size_t max_buckets)
+    : start_(start_eta), criteria_(criteria), head_(exact_head), max_buckets_(max_buckets) {
   if (max_buckets < 2 || max_buckets % 2 != 0)
     throw std::invalid_argument("OutcomeAccumulator: max_buckets must be even and at least 2");
 }
@@ -74,14 +74,15 @@ void OutcomeAccumulator::add(double t, const Vec6& eta) {
 
   // Settling buckets (a non-finite run is diverged: its boxes are never read).
   if (!finite) return;
-  if (buckets_.empty() || buckets_.back().n == per_bucket_) {
-    if (buckets_.size() == max_buckets_) {  // all full: merge neighbours in pairs
+  const std::size_t merged = buckets_.size() - std::min(buckets_.size(), head_);  // buckets after the head
+  if (buckets_.size() < head_ || merged == 0 || buckets_.back().n == per_bucket_) {
+    if (merged == max_buckets_) {  // all full: merge neighbours in pairs
       for (std::size_t i = 0; i < max_buckets_ / 2; ++i) {
-        const Bucket& x = buckets_[2 * i];
-        const Bucket& y = buckets_[2 * i + 1];
-        buckets_[i] = {x.t_first, y.t_last, x.n + y.n, x.lo.cwiseMin(y.lo), x.hi.cwiseMax(y.hi)};
+        const Bucket& x = buckets_[head_ + 2 * i];
+        const Bucket& y = buckets_[head_ + 2 * i + 1];
+        buckets_[head_ + i] = {x.t_first, y.t_last, x.n + y.n, x.lo.cwiseMin(y.lo), x.hi.cwiseMax(y.hi)};
       }
-      buckets_.resize(max_buckets_ / 2);
+      buckets_.resize(head_ + max_buckets_ / 2);
       per_bucket_ *= 2;
     }
     buckets_.push_back({t, t, 1, p, p});

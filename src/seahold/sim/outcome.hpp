@@ -94,23 +94,27 @@ std::optional<double> settlingTime(const Trajectory& traj, const Vec3& reference
 ///  - running maximum excursion and fewest features;
 ///  - the samples of the final settle_window seconds (drift, limit cycle, mean, attitude), at
 ///    most settle_window / (shortest period) + 1 of them;
-///  - for the settling time, whose reference (the final mean) is known only at the end, at most
-///    `max_buckets` time buckets, each with its samples' time span and per-axis min/max box.
-///    A bucket holds 2^k consecutive samples: when the list is full, neighbours are merged in
-///    pairs and k grows, so a run of N samples has a resolution of 2^ceil(log2(N / max_buckets))
-///    periods (one period, i.e. exact, up to max_buckets samples: an hour at T_s = 0.2 s with the
-///    default). A bucket counts as inside the band when its box's farthest corner from the
-///    reference is; the samples of the final window are judged one by one. The settling time is
-///    then exact when the last sample outside the band lies in the final window, and otherwise
-///    the start of the bucket after the last bucket outside: never earlier than the exact
-///    value, and later by at most that bucket's span where the box is no wider than its samples'
-///    spread from the reference (one axis, or one sample per bucket).
+///  - for the settling time, whose reference (the final mean) is known only at the end: the first
+///    `exact_head` samples one by one (54.6 min at T_s = 0.2 s with the default), then at most
+///    `max_buckets` time buckets, each with its samples' time span and per-axis min/max box. A
+///    bucket holds 2^k consecutive samples: when the list is full, neighbours are merged in pairs
+///    and k grows, so the N samples after the head have a resolution of
+///    2^ceil(log2(N / max_buckets)) periods (16 periods for a 10 h run at 0.2 s). A bucket
+///    counts as inside the band when its box's farthest corner from the reference is; the head
+///    and the final window are judged sample by sample. The settling time is then exact when the
+///    last sample outside the band lies in the head or the final window (a transient at the
+///    start, in any run length), and otherwise the start of the bucket after the last bucket
+///    outside: never earlier than the exact value, and later by at most one bucket along one
+///    axis; in norm the box's corner may overstate a bucket's farthest sample (by up to half the
+///    box's diagonal), so a trajectory lingering near the band's edge may settle later still.
+/// Memory: at most 72 bytes x (exact_head + max_buckets) (2.4 MB) plus the final window.
 class OutcomeAccumulator {
  public:
-  static constexpr std::size_t kDefaultBuckets = 32768;
+  static constexpr std::size_t kExactHead = 16384;
+  static constexpr std::size_t kDefaultBuckets = 16384;
 
   /// start_eta: the station to hold. max_buckets: even, at least 2.
-  OutcomeAccumulator(const Vec6& start_eta, const OutcomeCriteria& criteria,
+  OutcomeAccumulator(const Vec6& start_eta, const OutcomeCriteria& criteria, std::size_t exact_head = kExactHead,
                      std::size_t max_buckets = kDefaultBuckets);
 
   /// One control period's pose.
@@ -128,7 +132,7 @@ class OutcomeAccumulator {
 
   long samples() const { return samples_; }
   std::size_t bucketCount() const { return buckets_.size(); }
-  std::size_t bucketCapacity() const { return max_buckets_; }
+  std::size_t bucketCapacity() const { return head_ + max_buckets_; }
   long periodsPerBucket() const { return per_bucket_; }
   std::size_t windowSamples() const { return window_.size(); }
 
@@ -144,7 +148,7 @@ class OutcomeAccumulator {
   };
   Vec6 start_;
   OutcomeCriteria criteria_;
-  std::size_t max_buckets_;
+  std::size_t head_, max_buckets_;
   long samples_ = 0;
   double t_first_ = 0.0, t_last_ = 0.0;
   bool finite_ = true;
