@@ -200,8 +200,8 @@ Outcome OutcomeAccumulator::finish(const std::optional<StopEvent>& stop) const {
   } else if (o.limit_cycle_m > criteria_.max_limit_cycle_m) {
     o.status = Status::Oscillating;
     o.stop_reason = fmt::format(
-        "oscillating: over the final {:g} s the position swings {:.3f} m peak to peak in {} (limit {:.2f} m), "
-        "around a residual of {:.1f} mm",
+        "over the final {:g} s the position swings {:.3f} m peak to peak in {} (limit {:g} m), around a residual "
+        "of {:.1f} mm",
         window, o.limit_cycle_m, "xyz"[swing_axis], criteria_.max_limit_cycle_m, residual.norm() * 1e3);
     steady();
   } else {
