@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "run_folder.hpp"
@@ -55,15 +57,36 @@ void mergeFaultsSection(const std::filesystem::path& out) {
   io::writeFileAtomically(out / "reliability.md", (doc.empty() ? "# Reliability\n" : doc) + "\n" + section);
 }
 
+/// The figure scripts of a reproduction: each failure is kept, the report is still written, and
+/// the verb then fails with every script's error (a missing python3 only prints why).
+struct Figures {
+  std::vector<std::string> failures;
+  void draw(const std::string& script, const std::string& out) {
+    try {
+      runPythonScript(script, {out}, /*missing_python_ok=*/true);
+    } catch (const io::IoError& e) {
+      failures.push_back(e.what());
+    }
+  }
+  void check() const {
+    if (failures.empty()) return;
+    std::string all;
+    for (const auto& f : failures) all += (all.empty() ? "" : "; ") + f;
+    throw io::IoError(all);
+  }
+};
+
 void reproduceCommand(const ReproduceArgs& a) {
   prepareRunFolder(a.out);
+  Figures figures;
   const bool all = a.chapter == "all";
   if (a.chapter == "faults") {
     const auto report =
         experiments::reproduceFaults({.out_dir = a.out, .quick = a.quick, .jobs = a.jobs, .stop = &stopRequested()});
     std::printf("%s\n", report.brief.c_str());
-    runPythonScript("plot_faults.py", "'" + std::string(a.out) + "'");
+    figures.draw("plot_faults.py", a.out);
     mergeFaultsSection(a.out);
+    figures.check();
     return;
   }
   if (!all && a.chapter != "ch3" && a.chapter != "ch5" && a.chapter != "ch6" && a.chapter != "ch7")
@@ -72,26 +95,27 @@ void reproduceCommand(const ReproduceArgs& a) {
     const auto report = experiments::reproduceCh3(std::filesystem::path(a.out));
     io::writeFileAtomically(std::filesystem::path(a.out) / "reproduction-ch3.md", report.markdown);
     std::printf("%s\n", report.brief.c_str());
-    runPythonScript("plot_ch3.py", "'" + std::string(a.out) + "'");
+    figures.draw("plot_ch3.py", a.out);
   }
   if (a.chapter == "ch5" || all) {
     const auto report = experiments::reproduceCh5({.out_dir = a.out, .quick = a.quick});
     std::printf("%s\n", report.brief.c_str());
-    runPythonScript("plot_ch5.py", "'" + std::string(a.out) + "'");
+    figures.draw("plot_ch5.py", a.out);
   }
   if (a.chapter == "ch6" || all) {
     experiments::Ch6Options opt{.out_dir = a.out, .jobs = a.jobs, .quick = a.quick, .stop = &stopRequested()};
     const auto report = experiments::reproduceCh6(opt);
     std::printf("%s\n", report.brief.c_str());
-    runPythonScript("plot_ch6.py", "'" + std::string(a.out) + "'");
+    figures.draw("plot_ch6.py", a.out);
   }
   if (a.chapter == "ch7" || all) {
     const auto report =
         experiments::reproduceCh7({.out_dir = a.out, .jobs = a.jobs, .quick = a.quick, .stop = &stopRequested()});
     std::printf("%s\n", report.brief.c_str());
-    runPythonScript("plot_ch6.py", "'" + std::string(a.out) + "'");
+    figures.draw("plot_ch6.py", a.out);
   }
   assembleReport(a.out);
+  figures.check();
 }
 }  // namespace
 

@@ -1,4 +1,6 @@
-// seahold run [SCENARIO.yaml] [--preset NAME] [--set key=value ...] [--out DIR] [--figures]
+// seahold run [SCENARIO.yaml] [--preset NAME] [--set key=value ...] [--out DIR] [--force] [--figures]
+// The run holds an exclusive lock on its folder; a folder that holds an earlier run is refused
+// unless --force, which removes that run's files first (run_folder.hpp).
 #include <unistd.h>
 
 #include <chrono>
@@ -25,6 +27,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string out;
   bool figures = false;
+  bool force = false;
 };
 
 void runCommand(const RunArgs& a) {
@@ -34,8 +37,10 @@ void runCommand(const RunArgs& a) {
   req.sets = a.sets;
   const io::Scenario sc = io::loadScenario(req);
 
-  const std::filesystem::path out = a.out.empty() ? defaultRunFolder(sc.name) : std::filesystem::path(a.out);
-  prepareRunFolder(out);
+  const std::string source = a.scenario_file.empty() ? "preset " + *req.preset : a.scenario_file;
+  const std::filesystem::path out =
+      a.out.empty() ? createDefaultRunFolder(sc.name, source) : std::filesystem::path(a.out);
+  const FolderLock lock = claimFolder(out, a.force, "run");
   std::printf("seahold run: %s — %s\n  writing %s\n", sc.name.c_str(), sc.description.c_str(), out.c_str());
 
   sim::RunOptions opt;
@@ -64,6 +69,7 @@ void registerRunCommand(CLI::App& app) {
   cmd->add_option("--set", args->sets, "Override a key with a YAML value, e.g. --set control.Ts=0.1")
       ->allow_extra_args(false);
   cmd->add_option("--out", args->out, "Run folder (default runs/<scenario>-<timestamp>)");
+  cmd->add_flag("--force", args->force, "Remove the files of an earlier run in --out first (else it is refused)");
   cmd->add_flag("--figures", args->figures, "Draw figures/*.png (needs /usr/bin/python3 with matplotlib)");
   cmd->callback([args] { runCommand(*args); });
 }

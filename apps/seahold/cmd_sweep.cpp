@@ -1,4 +1,6 @@
-// seahold sweep SCENARIO|--preset NAME --grid key=start:stop:step ... [-j N] --out DIR [--resume]
+// seahold sweep SCENARIO|--preset NAME --grid key=start:stop:step ... [-j N] --out DIR [--resume|--force]
+// The sweep holds an exclusive lock on DIR. A folder that holds an earlier sweep is refused unless
+// --resume (continue the same sweep) or --force (remove its files and start again).
 #include <cstdio>
 #include <filesystem>
 
@@ -23,6 +25,7 @@ struct SweepArgs {
   int jobs = 2;
   std::string out;
   bool resume = false;
+  bool force = false;
 };
 
 void sweepCommand(const SweepArgs& a) {
@@ -35,7 +38,11 @@ void sweepCommand(const SweepArgs& a) {
   spec.jobs = a.jobs;
   spec.stop = &stopRequested();
   spec.resume = a.resume;
-  prepareRunFolder(a.out);
+  if (a.resume && a.force) throw InputError("command line", "--force", "", "either --resume or --force, not both");
+  // The sweep's own files; with --resume they are the sweep to continue, not an earlier one.
+  const std::vector<std::string> sweep_files{"sweep.json", "results.csv", "results.partial.csv", "summary.json"};
+  const FolderLock lock = a.resume ? (prepareRunFolder(a.out), FolderLock(a.out))
+                                   : claimFolder(a.out, a.force, "sweep", sweep_files);
   const auto result = experiments::runSweep(spec, a.out);
   std::printf("%s\n", result.brief.c_str());
 }
@@ -53,7 +60,8 @@ void registerSweepCommand(CLI::App& app) {
   cmd->add_option("-j,--jobs", args->jobs, "Parallel runs")->check(CLI::Range(1, 256));
   cmd->add_option("--out", args->out, "Output folder for results.csv and summary.json")->required();
   cmd->add_flag("--resume", args->resume,
-                "Skip the runs already in DIR/results.csv (same grid), run the rest, write the union");
+                "Continue the sweep in DIR (same scenario, --set values and grid): skip the runs already done");
+  cmd->add_flag("--force", args->force, "Remove an earlier sweep's files in DIR first (else it is refused)");
   cmd->callback([args] { sweepCommand(*args); });
 }
 

@@ -1,4 +1,7 @@
 // seahold: station keeping of an underwater vehicle by visual servoing.
+#include <signal.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -14,7 +17,24 @@ namespace seahold::app {
 
 namespace {
 std::atomic<bool> g_stop{false};
-extern "C" void onSignal(int) { g_stop.store(true); }
+// The first SIGINT/SIGTERM asks the verb to stop cleanly (the loops check the flag every control
+// period and every sweep point); a second one ends the process at once.
+extern "C" void onSignal(int) {
+  if (g_stop.exchange(true)) ::_exit(130);
+}
+
+void installSignalHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+  // A closed stdout (`seahold run | head -1`) must not kill the run before it has written its
+  // files: writes to it fail with EPIPE instead, and the terminal output is only a report.
+  std::signal(SIGPIPE, SIG_IGN);
+  // A file-size limit is reported as a write error (io::IoError), not a SIGXFSZ kill.
+  std::signal(SIGXFSZ, SIG_IGN);
+}
 }  // namespace
 
 const std::atomic<bool>& stopRequested() { return g_stop; }
@@ -23,8 +43,7 @@ const std::atomic<bool>& stopRequested() { return g_stop; }
 
 int main(int argc, char** argv) {
   using namespace seahold;
-  std::signal(SIGINT, app::onSignal);
-  std::signal(SIGTERM, app::onSignal);
+  app::installSignalHandlers();
   spdlog::set_pattern("%v");
 
   CLI::App cli{"seahold: keeps an underwater vehicle on station with one down-looking camera"};

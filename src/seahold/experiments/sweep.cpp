@@ -3,6 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <memory>
+#include <mutex>
 #include <map>
 #include <sstream>
 
@@ -41,6 +44,7 @@ std::vector<std::string> splitOn(const std::string& s, char sep) {
 }
 
 constexpr std::size_t kMaxValues = 100000;
+constexpr std::size_t kMaxPoints = 100000;
 
 std::vector<std::string> resultColumns(const std::vector<GridAxis>& axes) {
   std::vector<std::string> cols;
@@ -85,24 +89,72 @@ std::string valuesKey(const std::vector<std::string>& cells, std::size_t n) {
   return key;
 }
 
-/// The rows of an earlier results.csv of this sweep, in file order. Throws InputError when its
-/// columns are not cols. Rows with the wrong number of cells are dropped (they are run again).
-std::vector<std::vector<std::string>> readEarlierResults(const std::filesystem::path& file,
-                                                        const std::vector<std::string>& cols) {
-  std::ifstream in(file);
-  std::string header;
-  std::getline(in, header);
-  std::string expected;
-  for (std::size_t i = 0; i < cols.size(); ++i) expected += (i ? "," : "") + cols[i];
-  if (header != expected)
-    throw InputError(file.string(), "--resume", header,
-                     "the results.csv of the same grid, with the columns " + expected);
+std::string joinCells(const std::vector<std::string>& cells) {
+  std::string line;
+  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
+  return line;
+}
+
+std::string readText(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// The rows of an earlier results.csv or results.partial.csv of this sweep, in file order.
+/// Throws InputError when its columns are not cols. A last line without its newline (cut by a
+/// kill) and rows with the wrong number of cells are dropped: those runs are run again.
+std::vector<std::vector<std::string>> readEarlierRows(const std::filesystem::path& file,
+                                                      const std::vector<std::string>& cols,
+                                                      const std::atomic<bool>* stop) {
+  const std::string text = readText(file);
   std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(in, line);) {
+  std::size_t at = 0;
+  bool header = true;
+  const std::string expected = joinCells(cols);
+  while (at < text.size()) {
+    const std::size_t nl = text.find('\n', at);
+    if (nl == std::string::npos) break;  // an unfinished last line
+    const std::string line = text.substr(at, nl - at);
+    at = nl + 1;
+    if (header) {
+      if (line != expected)
+        throw InputError(file.string(), "--resume", line, "the rows of the same grid, with the columns " + expected);
+      header = false;
+      continue;
+    }
+    if (stop && stop->load() && rows.size() % 1024 == 0) break;
     auto cells = splitCsvLine(line);
     if (cells.size() == cols.size()) rows.push_back(std::move(cells));
   }
   return rows;
+}
+
+/// What identifies a sweep: the resolved base scenario (with its --set values), the --set values
+/// and the grid. Kept in sweep.json; --resume refuses a folder whose identity differs.
+nlohmann::json sweepIdentity(const io::Scenario& base, const SweepSpec& spec) {
+  nlohmann::json id;
+  id["base_scenario"] = base.resolved_yaml;
+  id["sets"] = spec.base.sets;
+  id["grid"] = nlohmann::json::array();
+  for (const auto& a : spec.axes) {
+    std::vector<std::string> values;
+    for (double v : a.values) values.push_back(io::formatNumber(v));
+    id["grid"].push_back({{"key", a.key}, {"values", values}});
+  }
+  return id;
+}
+
+/// Throws InputError naming what differs between the folder's sweep.json and this sweep.
+void checkSameSweep(const std::filesystem::path& file, const nlohmann::json& folder, const nlohmann::json& mine) {
+  auto differs = [&](const char* key, const std::string& what, const std::string& hint) {
+    if (!folder.contains(key) || folder[key] != mine[key])
+      throw InputError(file.string(), "--resume", what,
+                       "the same " + what + " as the sweep in this folder (" + hint +
+                           "); resume with the original command, or use another --out");
+  };
+  differs("base_scenario", "base scenario", "the resolved scenario differs");
+  differs("sets", "--set values", "it was run with --set " + folder.value("sets", nlohmann::json::array()).dump());
+  differs("grid", "grid", "it was run with the grid " + folder.value("grid", nlohmann::json::array()).dump());
 }
 
 }  // namespace
@@ -131,6 +183,15 @@ GridAxis parseGridAxis(const std::string& text) {
 }
 
 std::vector<std::vector<double>> gridPoints(const std::vector<GridAxis>& axes) {
+  double total = 1;
+  std::string sizes;
+  for (const auto& axis : axes) {
+    total *= static_cast<double>(axis.values.size());
+    sizes += (sizes.empty() ? "" : " x ") + std::to_string(axis.values.size());
+  }
+  if (total > static_cast<double>(kMaxPoints))
+    throw InputError("--grid", "", sizes + " = " + fmt::format("{:.0f}", total) + " runs",
+                     "at most " + std::to_string(kMaxPoints) + " runs in all (the product of the axes' sizes)");
   std::vector<std::vector<double>> points{{}};
   for (const auto& axis : axes) {
     std::vector<std::vector<double>> next;
@@ -145,38 +206,82 @@ std::vector<std::vector<double>> gridPoints(const std::vector<GridAxis>& axes) {
   return points;
 }
 
-SweepResult runSweep(const SweepSpec& spec, const std::filesystem::path& out_dir) {
-  const auto points = gridPoints(spec.axes);
-  std::vector<io::Scenario> scenarios;
-  scenarios.reserve(points.size());
-  for (const auto& p : points) {
-    io::ScenarioRequest req = spec.base;
-    for (std::size_t k = 0; k < p.size(); ++k) req.sets.push_back(spec.axes[k].key + "=" + io::formatNumber(p[k]));
-    scenarios.push_back(io::loadScenario(req));
-  }
+namespace {
 
+io::ScenarioRequest pointRequest(const SweepSpec& spec, const std::vector<double>& p) {
+  io::ScenarioRequest req = spec.base;
+  for (std::size_t k = 0; k < p.size(); ++k) req.sets.push_back(spec.axes[k].key + "=" + io::formatNumber(p[k]));
+  return req;
+}
+
+bool stopped(const SweepSpec& spec) { return spec.stop && spec.stop->load(); }
+
+SweepResult interruptedResult(SweepResult result, std::size_t points, const std::filesystem::path& out_dir,
+                              const char* stage) {
+  int finished = 0;
+  for (const auto& r : result.runs) finished += r.finished;
+  result.interrupted = true;
+  result.brief = fmt::format("sweep interrupted while {}: {} of {} runs finished", stage, finished, points);
+  if (!out_dir.empty() && finished > 0)
+    result.brief += fmt::format(" (their rows are in {}; add --resume to finish the sweep)",
+                                (out_dir / "results.partial.csv").string());
+  return result;
+}
+
+}  // namespace
+
+SweepResult runSweep(const SweepSpec& spec, const std::filesystem::path& out_dir) {
+  namespace fs = std::filesystem;
+  const auto points = gridPoints(spec.axes);
   SweepResult result;
   result.runs.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) result.runs[i].values = points[i];
+
+  // Every variant is validated before any runs (and reloaded by its run: a 10^5-point grid of
+  // resolved scenarios is not kept in memory). SIGINT is checked between loads.
+  const io::Scenario base = io::loadScenario(spec.base);
+  for (const auto& p : points) {
+    if (stopped(spec)) return interruptedResult(std::move(result), points.size(), {}, "loading the scenarios");
+    (void)io::loadScenario(pointRequest(spec, p));
+  }
+
   const auto cols = resultColumns(spec.axes);
   const std::size_t status_col = spec.axes.size();
+  const nlohmann::json identity = sweepIdentity(base, spec);
 
-  // Resumption: the grid points already in results.csv are not run again; rows of other points
-  // are kept after the grid's.
-  std::vector<std::vector<std::string>> foreign_rows;
-  if (spec.resume && !out_dir.empty() && std::filesystem::exists(out_dir / "results.csv")) {
+  // Resumption: the rows of results.partial.csv (and of results.csv once the sweep was complete)
+  // of the same sweep (sweep.json) are not run again.
+  std::vector<std::vector<std::string>> earlier;
+  if (!out_dir.empty() && spec.resume) {
+    const fs::path id_file = out_dir / "sweep.json";
+    if (fs::exists(id_file)) {
+      nlohmann::json folder;
+      try {
+        folder = nlohmann::json::parse(readText(id_file));
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(id_file.string(), "--resume", "", std::string("a readable sweep.json (") + e.what() + ")");
+      }
+      checkSameSweep(id_file, folder, identity);
+      if (folder.value("complete", false) && fs::exists(out_dir / "results.csv"))
+        earlier = readEarlierRows(out_dir / "results.csv", cols, spec.stop);
+      if (fs::exists(out_dir / "results.partial.csv"))
+        for (auto& row : readEarlierRows(out_dir / "results.partial.csv", cols, spec.stop))
+          earlier.push_back(std::move(row));
+    } else if (fs::exists(out_dir / "results.csv") || fs::exists(out_dir / "results.partial.csv")) {
+      throw InputError(id_file.string(), "--resume", "",
+                       "the sweep.json that says which sweep the folder's results belong to (the folder holds "
+                       "results without it, so they cannot be resumed safely)");
+    }
+    if (stopped(spec)) return interruptedResult(std::move(result), points.size(), {}, "reading earlier results");
     std::map<std::string, std::size_t> index;
     for (std::size_t i = 0; i < points.size(); ++i) {
       std::vector<std::string> cells;
       for (double v : points[i]) cells.push_back(io::formatNumber(v));
       index[valuesKey(cells, cells.size())] = i;
     }
-    for (auto& cells : readEarlierResults(out_dir / "results.csv", cols)) {
+    for (auto& cells : earlier) {
       const auto it = index.find(valuesKey(cells, spec.axes.size()));
-      if (it == index.end()) {
-        foreign_rows.push_back(std::move(cells));
-        continue;
-      }
+      if (it == index.end()) continue;  // a repeated row
       SweepRun& run = result.runs[it->second];
       run.finished = run.resumed = true;
       run.cells = std::move(cells);
@@ -185,47 +290,81 @@ SweepResult runSweep(const SweepSpec& spec, const std::filesystem::path& out_dir
     }
   }
 
+  // The folder now belongs to this sweep: sweep.json (not complete) and results.partial.csv with
+  // the header and the rows already known; every run that finishes appends its row at once.
+  std::unique_ptr<io::AppendFile> log;
+  if (!out_dir.empty()) {
+    nlohmann::json id = identity;
+    id["complete"] = false;
+    id["columns"] = cols;
+    io::writeFileAtomically(out_dir / "sweep.json", id.dump(2) + "\n");
+    io::AtomicFile partial(out_dir / "results.partial.csv");
+    partial.write(joinCells(cols) + "\n");
+    for (const auto& r : result.runs)
+      if (r.resumed) partial.write(joinCells(r.cells) + "\n");
+    partial.commit();
+    log = std::make_unique<io::AppendFile>(out_dir / "results.partial.csv");
+  }
+
+  std::mutex log_mutex;
   const auto t0 = std::chrono::steady_clock::now();
   tbb::task_arena arena(spec.jobs);
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
       SweepRun& run = result.runs[i];
-      if (run.resumed || (spec.stop && spec.stop->load())) return;
+      if (run.resumed || stopped(spec)) return;
       sim::RunOptions opt;
       opt.stop = spec.stop;
-      run.outcome = sim::runScenario(scenarios[i], opt);
+      run.outcome = sim::runScenario(io::loadScenario(pointRequest(spec, run.values)), opt);
       run.finished = run.outcome.status != sim::Status::Interrupted;
-      if (run.finished) run.cells = resultCells(run.values, run.outcome);
+      if (!run.finished) return;
+      run.cells = resultCells(run.values, run.outcome);
+      if (log) {
+        const std::lock_guard<std::mutex> hold(log_mutex);
+        log->append(joinCells(run.cells) + "\n");
+      }
     });
   });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.wall_time_s = wall;
 
   std::map<std::string, int> counts;
   int finished = 0;
   for (const auto& r : result.runs)
     if (r.finished) ++finished, ++counts[r.cells[status_col]];
+  if (stopped(spec) || finished < static_cast<int>(points.size()))
+    return interruptedResult(std::move(result), points.size(), out_dir, "running");
 
   if (!out_dir.empty()) {
-    // Every finished run, also when the sweep was interrupted: a re-run with --resume skips them.
+    // Complete: results.csv in grid order (an earlier complete one is replaced only now).
     io::CsvWriter csv(out_dir / "results.csv", cols);
-    for (const auto& r : result.runs)
-      if (r.finished) csv.rowText(r.cells);
-    for (const auto& cells : foreign_rows) csv.rowText(cells);
+    std::size_t written = 0;
+    for (const auto& r : result.runs) {
+      if (++written % 1024 == 0 && stopped(spec)) {
+        csv.discard();
+        return interruptedResult(std::move(result), points.size(), out_dir, "writing results.csv");
+      }
+      csv.rowText(r.cells);
+    }
     csv.close();
     nlohmann::json j;
     j["runs"] = points.size();
     j["finished"] = finished;
     j["resumed"] = result.resumed;
-    j["interrupted"] = spec.stop && spec.stop->load();
     j["wall_time_s"] = wall;
     j["jobs"] = spec.jobs;
     for (const auto& [status, n] : counts) j["status_counts"][status] = n;
     io::writeFileAtomically(out_dir / "summary.json", j.dump(2) + "\n");
+    nlohmann::json id = identity;
+    id["complete"] = true;
+    id["columns"] = cols;
+    io::writeFileAtomically(out_dir / "sweep.json", id.dump(2) + "\n");
+    log.reset();
+    fs::remove(out_dir / "results.partial.csv");
   }
-  result.wall_time_s = wall;
   result.brief = fmt::format("sweep: {} of {} runs finished in {:.2f} s with -j {}", finished, points.size(), wall,
                              spec.jobs);
-  if (spec.resume) result.brief += fmt::format(" ({} resumed from results.csv)", result.resumed);
+  if (spec.resume) result.brief += fmt::format(" ({} resumed)", result.resumed);
   for (const auto& [status, n] : counts) result.brief += fmt::format("\n  {:>10}: {}", status, n);
   return result;
 }

@@ -1,10 +1,18 @@
 #pragma once
 // Parameter sweeps: the Cartesian product of grid axes over a base scenario, run in parallel
 // with oneTBB. Each run is independent and seeded by its scenario, so results do not depend on
-// the number of threads. Writes results.csv (one row per run: the varied values, then the
-// figures of merit) and summary.json (counts by status). An interrupted sweep (spec.stop) still
-// writes every finished run; a sweep resumed over the same out_dir (spec.resume) skips the runs
-// already in its results.csv, matched on the varied values, and writes the union.
+// the number of threads. In out_dir:
+//   sweep.json           what the sweep is (resolved base scenario, --set values, grid) and
+//                        whether it is complete
+//   results.partial.csv  each finished run's row, appended and flushed as it finishes (kill -9
+//                        loses only the runs in flight); removed once results.csv is written
+//   results.csv          one row per run in grid order (the varied values, then the figures of
+//                        merit), written only when every run has finished
+//   summary.json         counts by status, also only for a complete sweep
+// An interrupted sweep (spec.stop, checked while loading, between and inside runs and while
+// writing) leaves results.partial.csv and never replaces an earlier complete results.csv. A
+// sweep resumed over the same out_dir (spec.resume) refuses a folder whose sweep.json differs,
+// skips the runs already in its rows, matched on the varied values, and completes the sweep.
 #include <atomic>
 #include <filesystem>
 #include <string>
@@ -30,9 +38,9 @@ struct SweepSpec {
   std::vector<GridAxis> axes;
   int jobs = 2;
   const std::atomic<bool>* stop = nullptr;
-  /// Read out_dir/results.csv first and skip the grid points it already holds. Its columns must
-  /// be this sweep's (the same axis keys, in order), else InputError; its rows for points that
-  /// are not in this grid are kept, after the grid's rows.
+  /// Continue the sweep of out_dir: InputError unless its sweep.json names the same base
+  /// scenario, --set values and grid (or the folder holds no results at all); the points in its
+  /// results.partial.csv (and results.csv of a complete sweep) are not run again.
   bool resume = false;
 };
 
@@ -46,15 +54,17 @@ struct SweepRun {
 
 struct SweepResult {
   std::vector<SweepRun> runs;  ///< in grid order
-  int resumed = 0;             ///< runs taken from an earlier results.csv
+  int resumed = 0;             ///< runs taken from the folder's earlier rows
+  bool interrupted = false;    ///< stopped before every run finished: no results.csv was written
   std::string brief;           ///< a few lines for the terminal
   double wall_time_s = 0.0;
 };
 
-/// All combinations, first axis slowest. Every variant is validated before any runs.
+/// All combinations, first axis slowest. Throws InputError for more than 100000 in all.
 std::vector<std::vector<double>> gridPoints(const std::vector<GridAxis>& axes);
 
-/// Runs the sweep; writes results.csv and summary.json into out_dir when it is not empty.
+/// Runs the sweep; writes its files into out_dir when it is not empty. Every variant is
+/// validated (InputError) before any runs.
 SweepResult runSweep(const SweepSpec& spec, const std::filesystem::path& out_dir);
 
 }  // namespace seahold::experiments

@@ -21,6 +21,8 @@ class CsvWriter {
   void rowText(std::span<const std::string> cells);
   void flush() { file_.flush(); }
   void close() { file_.commit(); }
+  /// Abandons the file (AtomicFile::discard): no partial file is left.
+  void discard() { file_.discard(); }
 
  private:
   std::vector<std::string> columns_;
