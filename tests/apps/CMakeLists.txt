@@ -1,6 +1,6 @@
 # CLI-level tests: they run the built `seahold` binary as a child process.
 if(TARGET seahold)
-  foreach(name malformed_input lifecycle determinism)
+  foreach(name malformed_input lifecycle determinism run_folder sweep_cli)
     seahold_test(test_apps_${name} SOURCES ${name}_test.cpp DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
     target_compile_definitions(test_apps_${name} PRIVATE SEAHOLD_EXE="$<TARGET_FILE:seahold>")
     add_dependencies(test_apps_${name} seahold)

@@ -1,8 +1,9 @@
 #pragma once
 // Runs the built `seahold` binary (SEAHOLD_EXE, compiled in) as a child process: fork + exec,
 // stdout and stderr captured to files, an optional file-size limit set in the child before exec,
-// an optional signal sent after a delay, and a deadline after which the child is killed (a hang
-// is a failure, never a stuck test).
+// an optional signal sent after a delay or once a condition holds, extra environment variables,
+// an optional stdout that is a pipe closed by its reader, and a deadline after which the child is
+// killed (a hang is a failure, never a stuck test).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -35,9 +37,12 @@ struct CliOptions {
   std::optional<rlim_t> file_size_limit_bytes;  ///< RLIMIT_FSIZE in the child
   std::optional<double> signal_after_s;         ///< send `signal` this long after the start,
   std::filesystem::path signal_after_file;      ///< ... or, when set, after this file appears
+  std::function<bool()> signal_when;            ///< ... or, when set, as soon as this returns true
   int signal = SIGINT;
   double deadline_s = 120.0;
   std::filesystem::path cwd;                    ///< empty: the test's working directory
+  std::vector<std::pair<std::string, std::string>> env;  ///< set in the child before exec
+  bool stdout_closed_pipe = false;              ///< stdout is a pipe whose reader has gone (EPIPE)
 };
 
 inline std::string readWhole(const std::filesystem::path& p) {
@@ -69,10 +74,13 @@ inline CliResult runSeahold(const std::vector<std::string>& args, const CliOptio
   for (auto& s : argv_s) argv.push_back(s.data());
   argv.push_back(nullptr);
 
+  int closed_pipe[2] = {-1, -1};
+  if (opt.stdout_closed_pipe && ::pipe(closed_pipe) == 0) ::close(closed_pipe[0]);  // no reader left
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid == 0) {
-    const int fo = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    for (const auto& [k, v] : opt.env) ::setenv(k.c_str(), v.c_str(), 1);
+    const int fo = opt.stdout_closed_pipe ? closed_pipe[1] : ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int fe = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(fo, 1);
     ::dup2(fe, 2);
@@ -87,6 +95,7 @@ inline CliResult runSeahold(const std::vector<std::string>& args, const CliOptio
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
+  if (closed_pipe[1] >= 0) ::close(closed_pipe[1]);
   CliResult r;
   bool signalled = false;
   std::optional<double> armed_at;  // when the signal's delay starts counting
@@ -99,6 +108,10 @@ inline CliResult runSeahold(const std::vector<std::string>& args, const CliOptio
       break;
     }
     if (!armed_at && (opt.signal_after_file.empty() || fs::exists(opt.signal_after_file))) armed_at = t;
+    if (opt.signal_when && !signalled && opt.signal_when()) {
+      ::kill(pid, opt.signal);
+      signalled = true;
+    }
     if (opt.signal_after_s && !signalled && armed_at && t - *armed_at >= *opt.signal_after_s) {
       ::kill(pid, opt.signal);
       signalled = true;

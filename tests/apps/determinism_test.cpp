@@ -1,12 +1,15 @@
 // Determinism and resumption at the CLI: a sweep gives byte-identical results.csv with -j 1
 // and -j 2; two runs of one scenario give byte-identical timeseries.csv; `sweep --resume`
-// skips the runs already in results.csv and writes the union, identical to a full sweep.
+// skips the runs already in the folder's results.partial.csv and completes the sweep, identical
+// to a full sweep.
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
 
@@ -66,23 +69,27 @@ TEST(Resume, SkipsFinishedRunsAndWritesTheUnion) {
   const auto full_lines = lines(readWhole(dir / "full" / "results.csv"));
   ASSERT_EQ(full_lines.size(), 7u);
 
-  // A partial results.csv: the header and runs 1, 4 and 5 of 6, as if the sweep had been cut.
+  // The folder of a cut sweep: its sweep.json (not complete) and results.partial.csv with the
+  // header and runs 5, 1 and 4 of 6, in the order they happened to finish.
   const fs::path part = dir / "part";
   fs::create_directories(part);
   {
-    std::ofstream f(part / "results.csv");
-    for (std::size_t i : {0u, 1u, 4u, 5u}) f << full_lines[i] << "\n";
+    auto id = nlohmann::json::parse(readWhole(dir / "full" / "sweep.json"));
+    id["complete"] = false;
+    std::ofstream(part / "sweep.json") << id.dump(2);
+    std::ofstream f(part / "results.partial.csv");
+    for (std::size_t i : {0u, 5u, 1u, 4u}) f << full_lines[i] << "\n";
   }
   const auto resumed = runSeahold(with(kSweep, {"--out", part.string(), "--resume"}));
   ASSERT_EQ(resumed.exit_code, 0) << describe(resumed);
   EXPECT_NE(resumed.out.find("3 resumed"), std::string::npos) << describe(resumed);
   EXPECT_EQ(readWhole(part / "results.csv"), readWhole(dir / "full" / "results.csv"));
 
-  // A results.csv from another grid is refused, not mixed in.
+  // Another grid is refused, not mixed in.
   const auto other = runSeahold({"sweep", "--preset", "ch6-run1", "--grid", "control.Ts=0.1,0.2", "--set",
                                  "duration=60", "--out", part.string(), "--resume"});
   EXPECT_EQ(other.exit_code, 2) << describe(other);
-  EXPECT_NE(other.err.find("results.csv"), std::string::npos) << describe(other);
+  EXPECT_NE(other.err.find("grid"), std::string::npos) << describe(other);
   fs::remove_all(dir);
 }
 

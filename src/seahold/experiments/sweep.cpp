@@ -152,9 +152,9 @@ void checkSameSweep(const std::filesystem::path& file, const nlohmann::json& fol
                        "the same " + what + " as the sweep in this folder (" + hint +
                            "); resume with the original command, or use another --out");
   };
-  differs("base_scenario", "base scenario", "the resolved scenario differs");
   differs("sets", "--set values", "it was run with --set " + folder.value("sets", nlohmann::json::array()).dump());
   differs("grid", "grid", "it was run with the grid " + folder.value("grid", nlohmann::json::array()).dump());
+  differs("base_scenario", "base scenario", "the resolved scenario differs");
 }
 
 }  // namespace
