@@ -8,6 +8,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "seahold/io/csv_writer.hpp"
 
@@ -90,6 +92,61 @@ TEST(AtomicFile, FileSizeLimitIsReportedNotFatal) {
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
   EXPECT_EQ(WEXITSTATUS(status), 3);
   EXPECT_FALSE(fs::exists(p));
+}
+
+TEST(AtomicFile, NeverWritesThroughAPlantedLink) {
+  const fs::path d = tempDir();
+  const fs::path victim = d / "victim.txt";
+  fs::remove(victim);
+  std::ofstream(victim) << "precious\n";
+  // A link under the name the bytes are first written to: unlinked, the target untouched.
+  const fs::path p = d / "planted.csv";
+  fs::remove(p);
+  fs::remove(fs::path(p.string() + ".partial"));
+  fs::create_symlink(victim, p.string() + ".partial");
+  writeFileAtomically(p, "new\n");
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(p)));
+  std::ifstream in(victim);
+  std::string s;
+  std::getline(in, s);
+  EXPECT_EQ(s, "precious");
+  // A link under the final name is refused, not replaced.
+  const fs::path q = d / "final.json";
+  fs::remove(q);
+  fs::create_symlink(victim, q);
+  EXPECT_THROW(writeFileAtomically(q, "{}"), IoError);
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(q)));
+  EXPECT_EQ(fs::file_size(victim), 9u);
+  fs::remove(q);
+}
+
+TEST(AtomicFile, DiscardLeavesNothing) {
+  const fs::path p = tempDir() / "d.csv";
+  fs::remove(p);
+  AtomicFile f(p);
+  f.write("x\n");
+  f.discard();
+  EXPECT_FALSE(fs::exists(p));
+  EXPECT_FALSE(fs::exists(f.partialPath()));
+}
+
+TEST(AppendFile, EachLineReachesTheFileAtOnceAndLinksAreRefused) {
+  const fs::path d = tempDir();
+  const fs::path p = d / "log.csv";
+  writeFileAtomically(p, "a,b\n");
+  {
+    AppendFile log(p);
+    log.append("1,2\n");
+    // No flush, no close: the line is already in the file, as after a kill -9.
+    std::ifstream in(p);
+    std::string all((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_EQ(all, "a,b\n1,2\n");
+  }
+  const fs::path link = d / "log-link.csv";
+  fs::remove(link);
+  fs::create_symlink(p, link);
+  EXPECT_THROW(AppendFile{link}, IoError);
+  EXPECT_THROW(AppendFile{d / "missing.csv"}, IoError);
 }
 
 }  // namespace
