@@ -78,6 +78,7 @@ struct Figures {
 
 void reproduceCommand(const ReproduceArgs& a) {
   prepareRunFolder(a.out);
+  const FolderLock lock(a.out);  // one reproduction at a time writes a folder
   Figures figures;
   const bool all = a.chapter == "all";
   if (a.chapter == "faults") {
