@@ -1,6 +1,9 @@
 #include "seahold/sim/plane_estimator.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include <Eigen/SVD>
 
 #include "seahold/geometry/depth_ratio.hpp"
 #include "seahold/geometry/homography.hpp"
@@ -11,22 +14,68 @@ namespace seahold::sim {
 
 using geometry::GeometryFailure;
 
+namespace {
+
+/// RMS distance of the points from their centroid (normalised units; all points, inliers or not).
+double spread(const std::vector<Vec2>& m) {
+  Vec2 c = Vec2::Zero();
+  for (const Vec2& p : m) c += p;
+  c /= static_cast<double>(m.size());
+  double s2 = 0.0;
+  for (const Vec2& p : m) s2 += (p - c).squaredNorm();
+  return std::sqrt(s2 / static_cast<double>(m.size()));
+}
+
+/// The rotation nearest H / sigma_2, U V^T (Tsai's case 3, (4.47)), t = 0; nullopt for det H < 0.
+std::optional<geometry::PlanarMotion> nearestRotation(const Mat3& H) {
+  const Eigen::JacobiSVD<Mat3, Eigen::NoQRPreconditioner> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Mat3 R = svd.matrixU() * svd.matrixV().transpose();
+  if (!(R.determinant() > 0.0)) return std::nullopt;
+  geometry::PlanarMotion m;
+  m.cRd = R;
+  m.ctd_over_d = Vec3::Zero();
+  return m;
+}
+
+}  // namespace
+
+bool translationResolved(const Vec3& sigma_H, double rms_transfer_error, int num_points, double spread) {
+  // H = R + (t/d) n^T: the gaps g12, g23 of the singular values of H (relative to sigma_1) are
+  // O(|t/d|), and zero for a rotation. A fit error E in H moves each singular value by at most
+  // ||E||_2 (Weyl), so each gap by at most 2 ||E||_2. For N points with transfer noise sigma,
+  // the 8 fitted parameters leave an RMS residual eps = sigma sqrt(1 - 4/N) and move the
+  // transfer at the points by sigma sqrt(8 / (2N)) = 2 sigma / sqrt(N) RMS; an entry of E
+  // that multiplies x or y is that divided by the points' spread r (normalised), so
+  // ||E|| <~ 2 sigma / (sqrt(N) min(r, 1)). The translation is resolved when a gap exceeds
+  // three times the largest gap that noise alone makes, 3 x 2 ||E||.
+  const double n = static_cast<double>(num_points);
+  if (n <= 4.0 || !(spread > 0.0)) return true;  // an exact fit: no residual to measure the noise by
+  const double sigma = rms_transfer_error / std::sqrt(1.0 - 4.0 / n);
+  const double E = 2.0 * sigma / (std::sqrt(n) * std::min(spread, 1.0));
+  const double s1 = sigma_H(0);
+  const double g12 = (sigma_H(0) - sigma_H(1)) / s1, g23 = (sigma_H(1) - sigma_H(2)) / s1;
+  return std::max(g12, g23) > 3.0 * 2.0 * E;
+}
+
 PlaneEstimator::PlaneEstimator(PlaneEstimatorOptions options) : options_(options), prior_n_d_(options.n_star) {}
 
 geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
                                                          const Vec2& m_star_ctrl, const std::optional<Vec2>& m_ctrl,
                                                          Rng& rng) {
   PlaneEstimate out;
+  double fit_error = 0.0;
   if (options_.robust) {
     auto fit = geometry::fitHomographyRobust(m_d, m_c, rng);
     if (!fit) return geometry::Result<PlaneEstimate>::failed(fit.failure(), fit.message());
     out.H = fit->H;
     out.num_inliers = fit->num_inliers;
+    fit_error = fit->rms_inlier_error;
   } else {
     auto fit = geometry::fitHomographyDlt(m_d, m_c);
     if (!fit) return geometry::Result<PlaneEstimate>::failed(fit.failure(), fit.message());
     out.H = fit->H;
     out.num_inliers = static_cast<int>(m_d.size());
+    fit_error = fit->rms_transfer_error;
   }
   if (!options_.decompose) {
     out.measurement.det_H = out.H.determinant();
@@ -35,15 +84,14 @@ geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>
   const auto tsai = geometry::decomposeHomographyTsai(out.H);
   if (!tsai.ok()) return geometry::Result<PlaneEstimate>::failed(tsai.failure, tsai.message);
   auto motion = geometry::selectMotion(tsai, m_d, prior_n_d_);
-  if (!motion && tsai.count > 0) {
-    // Near the station H is close to a rotation: t/d -> 0 and the normal of case 1 is ill
-    // conditioned, so with noisy points every candidate may put some point behind a camera by a
-    // rounding error. The candidates then differ mainly by their normal; keep the one closest
-    // to the previous normal, which is the continuous choice.
-    const auto cands = tsai.candidates();
-    motion = *std::max_element(cands.begin(), cands.end(), [&](const auto& a, const auto& b) {
-      return a.n_d.dot(prior_n_d_) < b.n_d.dot(prior_n_d_);
-    });
+  bool normal_observable = tsai.normal_observable;
+  if (!motion && tsai.count > 0 && !translationResolved(tsai.sigma, fit_error, out.num_inliers, spread(m_d))) {
+    // Every candidate puts a point behind a camera, but the singular-value gaps (which carry
+    // t/d) are within the fit's noise: the normal is not observable and H is a rotation to
+    // within the noise, Tsai's case 3 (A11). See translationResolved.
+    motion = nearestRotation(out.H);
+    if (motion) motion->n_d = prior_n_d_.normalized();
+    normal_observable = false;
   }
   if (!motion)
     return geometry::Result<PlaneEstimate>::failed(GeometryFailure::NoValidSolution,
@@ -54,7 +102,7 @@ geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>
   if (!ratio)
     return geometry::Result<PlaneEstimate>::failed(GeometryFailure::SingularMatrix,
                                                    "the depth ratio Z/Z* of the controlled point is undefined");
-  if (tsai.normal_observable) prior_n_d_ = motion->n_d;
+  if (normal_observable) prior_n_d_ = motion->n_d;
   servo::TwoHalfDMeasurement& meas = out.measurement;
   meas.cRd = motion->cRd;
   meas.n_d = motion->n_d;
