@@ -56,7 +56,7 @@ void BM_Control(benchmark::State& state) {
   servo::ReducedTwoHalfDController law;
   for (auto _ : state) {
     const auto task = servo::twoHalfDTask(est->measurement);
-    benchmark::DoNotOptimize(law.update(*task.value));
+    benchmark::DoNotOptimize(law.update(*task));
   }
 }
 BENCHMARK(BM_Control);

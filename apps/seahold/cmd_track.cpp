@@ -208,10 +208,10 @@ std::string motionFields(const tracking::Tracker& tracker, const camera::Intrins
   std::string row;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) row += (row.empty() ? "" : ",") + fixed(Hp(r, c));
-  const geometry::TsaiResult tsai = geometry::decomposeHomographyTsai(H);
-  const auto motion = tsai.ok() ? geometry::selectMotion(tsai, m_d, prior_n_d) : std::nullopt;
+  const auto tsai = geometry::decomposeHomographyTsai(H);
+  const auto motion = tsai ? geometry::selectMotion(*tsai, m_d, prior_n_d) : std::nullopt;
   if (!motion) return row + std::string(kFields - 9, ',');
-  if (tsai.normal_observable) prior_n_d = motion->n_d;
+  if (tsai->normal_observable) prior_n_d = motion->n_d;
   const Vec3 rpy_deg = rpyFromRotation(motion->cRd) * (180.0 / M_PI);
   for (int i = 0; i < 3; ++i) row += "," + fixed(rpy_deg(i));
   for (int i = 0; i < 3; ++i) row += "," + fixed(motion->ctd_over_d(i));

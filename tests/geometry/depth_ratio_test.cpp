@@ -16,7 +16,7 @@ TEST(DepthRatio, MatchesTrueDepthsForEveryPoint) {
     const auto s = test::randomPlanarScene(rng, 8);
     const auto fit = fitHomographyDlt(s.m_d, s.m_c);
     ASSERT_TRUE(fit);
-    const auto m = selectMotion(decomposeHomographyTsai(fit->H), s.m_d, s.n_d);
+    const auto m = selectMotion(decomposeHomographyTsai(fit->H).value(), s.m_d, s.n_d);
     ASSERT_TRUE(m);
     for (std::size_t i = 0; i < s.m_d.size(); ++i) {
       const auto ratio = depthRatio(fit->H, m->cRd, m->n_d, s.m_d[i], s.m_c[i]);  // (6.6)

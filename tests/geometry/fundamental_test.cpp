@@ -108,33 +108,33 @@ TEST(Fundamental, PlanarScenesAndPureRotationsAreDegenerate) {
   const auto planar = test::randomPlanarScene(rng, 20);
   auto fit = fitFundamental8Point(planar.m_d, planar.m_c);
   EXPECT_FALSE(fit);
-  EXPECT_EQ(fit.failure(), GeometryFailure::DegenerateConfiguration);
+  EXPECT_EQ(fit.failure(), core::Failure::DegenerateConfiguration);
 
   auto rot = test::randomGeneralScene(rng, 20);
   rot.ctd.setZero();
   ASSERT_TRUE(test::project(rot));
   fit = fitFundamental8Point(rot.m_d, rot.m_c);
   EXPECT_FALSE(fit);
-  EXPECT_EQ(fit.failure(), GeometryFailure::DegenerateConfiguration);
+  EXPECT_EQ(fit.failure(), core::Failure::DegenerateConfiguration);
 }
 
 TEST(Fundamental, TooFewOrNonFinitePointsFail) {
   Rng rng(92);
   auto s = test::randomGeneralScene(rng, 8);
   const std::span<const Vec2> d7(s.m_d.data(), 7), c7(s.m_c.data(), 7);
-  EXPECT_EQ(fitFundamental8Point(d7, c7).failure(), GeometryFailure::TooFewPoints);
-  EXPECT_EQ(fitEssential8Point(d7, c7).failure(), GeometryFailure::TooFewPoints);
+  EXPECT_EQ(fitFundamental8Point(d7, c7).failure(), core::Failure::TooFewPoints);
+  EXPECT_EQ(fitEssential8Point(d7, c7).failure(), core::Failure::TooFewPoints);
   s.m_d[4].x() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(fitFundamental8Point(s.m_d, s.m_c).failure(), GeometryFailure::NonFiniteInput);
+  EXPECT_EQ(fitFundamental8Point(s.m_d, s.m_c).failure(), core::Failure::NonFiniteInput);
 }
 
 TEST(Fundamental, MotionFromEssentialRefusesBadInput) {
   const std::vector<Vec2> one = {Vec2(0.1, 0.1)};
-  EXPECT_EQ(motionFromEssential(Mat3::Zero(), one, one).failure(), GeometryFailure::SingularMatrix);
+  EXPECT_EQ(motionFromEssential(Mat3::Zero(), one, one).failure(), core::Failure::SingularMatrix);
   Mat3 E = skew(Vec3(1, 0, 0));
   E(0, 0) = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(motionFromEssential(E, one, one).failure(), GeometryFailure::NonFiniteInput);
-  EXPECT_EQ(motionFromEssential(skew(Vec3(1, 0, 0)), {}, {}).failure(), GeometryFailure::TooFewPoints);
+  EXPECT_EQ(motionFromEssential(E, one, one).failure(), core::Failure::NonFiniteInput);
+  EXPECT_EQ(motionFromEssential(skew(Vec3(1, 0, 0)), {}, {}).failure(), core::Failure::TooFewPoints);
 }
 
 TEST(Fundamental, OptionsValidate) {

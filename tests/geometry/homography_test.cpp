@@ -104,7 +104,7 @@ TEST(Homography, TooFewPointsFail) {
   const auto s = randomPlanarScene(rng, 3);
   const auto fit = fitHomographyDlt(s.m_d, s.m_c);
   EXPECT_FALSE(fit);
-  EXPECT_EQ(fit.failure(), GeometryFailure::TooFewPoints);
+  EXPECT_EQ(fit.failure(), core::Failure::TooFewPoints);
   EXPECT_FALSE(fitHomographyDlt({}, {}));
 }
 
@@ -118,7 +118,7 @@ TEST(Homography, CollinearPointsFail) {
     }
     const auto fit = fitHomographyDlt(md, mc);
     EXPECT_FALSE(fit) << n;
-    EXPECT_EQ(fit.failure(), GeometryFailure::DegenerateConfiguration) << n;
+    EXPECT_EQ(fit.failure(), core::Failure::DegenerateConfiguration) << n;
   }
 }
 
@@ -138,7 +138,7 @@ TEST(Homography, CoincidentPointsFail) {
   const std::vector<Vec2> mc(6, Vec2(0.0, 0.1));
   const auto fit = fitHomographyDlt(md, mc);
   EXPECT_FALSE(fit);
-  EXPECT_EQ(fit.failure(), GeometryFailure::DegenerateConfiguration);
+  EXPECT_EQ(fit.failure(), core::Failure::DegenerateConfiguration);
 }
 
 TEST(Homography, NonFiniteInputFails) {
@@ -147,11 +147,11 @@ TEST(Homography, NonFiniteInputFails) {
   s.m_c[3].x() = std::numeric_limits<double>::quiet_NaN();
   auto fit = fitHomographyDlt(s.m_d, s.m_c);
   EXPECT_FALSE(fit);
-  EXPECT_EQ(fit.failure(), GeometryFailure::NonFiniteInput);
+  EXPECT_EQ(fit.failure(), core::Failure::NonFiniteInput);
   s.m_c[3].x() = 0.0;
   s.m_d[0].y() = std::numeric_limits<double>::infinity();
   fit = fitHomographyDlt(s.m_d, s.m_c);
-  EXPECT_EQ(fit.failure(), GeometryFailure::NonFiniteInput);
+  EXPECT_EQ(fit.failure(), core::Failure::NonFiniteInput);
   EXPECT_FALSE(fit.message().empty());
 }
 

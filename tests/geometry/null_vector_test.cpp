@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "seahold/core/random.hpp"
-#include "seahold/geometry/result.hpp"
+#include "seahold/core/result.hpp"
 
 namespace seahold::geometry {
 namespace {
@@ -66,19 +66,6 @@ TEST(NullVector, ZeroOrNonFiniteMatrixHasNoNullVector) {
   M(3, 3) = std::numeric_limits<double>::infinity();
   nv = smallestEigenvector(M);
   EXPECT_EQ(nv.lambda1, 0.0);
-}
-
-TEST(Result, NamesEveryFailure) {
-  EXPECT_EQ(toString(GeometryFailure::DegenerateConfiguration), "degenerate_configuration");
-  EXPECT_EQ(toString(GeometryFailure::TooFewInliers), "too_few_inliers");
-  const auto r = Result<int>::failed(GeometryFailure::TooFewPoints, "few");
-  EXPECT_FALSE(r);
-  EXPECT_EQ(r.failure(), GeometryFailure::TooFewPoints);
-  EXPECT_EQ(r.message(), "few");
-  const Result<int> ok = 3;
-  EXPECT_TRUE(ok);
-  EXPECT_EQ(*ok, 3);
-  EXPECT_EQ(ok.failure(), GeometryFailure::None);
 }
 
 }  // namespace

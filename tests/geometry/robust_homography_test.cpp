@@ -99,10 +99,10 @@ TEST(RobustHomography, TooFewPointsAndNonFiniteFail) {
   Rng rng(1);
   const auto s = test::randomPlanarScene(rng, 6);
   const std::span<const Vec2> d3(s.m_d.data(), 3), c3(s.m_c.data(), 3);
-  EXPECT_EQ(fitHomographyRobust(d3, c3, rng).failure(), GeometryFailure::TooFewPoints);
+  EXPECT_EQ(fitHomographyRobust(d3, c3, rng).failure(), core::Failure::TooFewPoints);
   auto mc = s.m_c;
   mc[2].y() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(fitHomographyRobust(s.m_d, mc, rng).failure(), GeometryFailure::NonFiniteInput);
+  EXPECT_EQ(fitHomographyRobust(s.m_d, mc, rng).failure(), core::Failure::NonFiniteInput);
 }
 
 TEST(RobustHomography, CollinearPointsFail) {
@@ -114,7 +114,7 @@ TEST(RobustHomography, CollinearPointsFail) {
   Rng rng(2);
   const auto fit = fitHomographyRobust(md, mc, rng);
   EXPECT_FALSE(fit);
-  EXPECT_EQ(fit.failure(), GeometryFailure::DegenerateConfiguration);
+  EXPECT_EQ(fit.failure(), core::Failure::DegenerateConfiguration);
 }
 
 TEST(RobustHomography, TooFewInliersFail) {
@@ -123,7 +123,7 @@ TEST(RobustHomography, TooFewInliersFail) {
   Rng rng(3);
   const auto fit = fitHomographyRobust(c.scene.m_d, c.m_c, rng, {.min_inliers = 18});
   EXPECT_FALSE(fit);
-  EXPECT_EQ(fit.failure(), GeometryFailure::TooFewInliers);
+  EXPECT_EQ(fit.failure(), core::Failure::TooFewInliers);
 }
 
 TEST(RobustHomography, OptionsValidate) {

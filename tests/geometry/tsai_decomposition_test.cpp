@@ -20,7 +20,7 @@ using test::randomPlanarScene;
 double maxAbs(const Eigen::MatrixXd& M) { return M.cwiseAbs().maxCoeff(); }
 
 /// Every candidate must reproduce H exactly with a proper rotation and a unit normal.
-void expectCandidatesExplain(const TsaiResult& r, const Mat3& H, double tol) {
+void expectCandidatesExplain(const TsaiDecomposition& r, const Mat3& H, double tol) {
   const double sigma2 = r.sigma(1);
   for (const PlanarMotion& m : r.candidates()) {
     EXPECT_TRUE(isRotation(m.cRd, 1e-9));
@@ -89,8 +89,9 @@ TEST(Tsai, RecoversRandomGeneralPoses) {
   for (int k = 0; k < 500; ++k) {
     const auto s = randomPlanarScene(rng, 5);
     const Mat3 H = homographyFromMotion(s.cRd, s.ctd / s.d, s.n_d);
-    const TsaiResult r = decomposeHomographyTsai(H);
-    ASSERT_TRUE(r.ok());
+    const auto decomposed = decomposeHomographyTsai(H);
+    ASSERT_TRUE(decomposed) << decomposed.message();
+    const TsaiDecomposition& r = *decomposed;
     EXPECT_EQ(r.multiplicity, 1);
     EXPECT_EQ(r.count, 4);
     expectCandidatesExplain(r, H, 1e-10);
@@ -124,7 +125,7 @@ TEST(Tsai, ExactFivePointHomographyGivesExactMotion) {
     const auto s = randomPlanarScene(rng, 5);
     const auto fit = fitHomographyDlt(s.m_d, s.m_c);
     ASSERT_TRUE(fit);
-    const auto m = selectMotion(decomposeHomographyTsai(fit->H), s.m_d, s.n_d);
+    const auto m = selectMotion(decomposeHomographyTsai(fit->H).value(), s.m_d, s.n_d);
     ASSERT_TRUE(m);
     worst = std::max({worst, maxAbs(m->cRd - s.cRd), maxAbs(m->ctd_over_d - s.ctd / s.d), maxAbs(m->n_d - s.n_d)});
   }
@@ -136,8 +137,9 @@ TEST(Tsai, PureRotationIsMultiplicityThree) {
   for (int k = 0; k < 50; ++k) {
     const Mat3 R = rotationFromThetaU(test::randomUnit(rng) * rng.uniform(0.0, 1.0));
     const Mat3 H = 1.7 * R;
-    const TsaiResult r = decomposeHomographyTsai(H);
-    ASSERT_TRUE(r.ok());
+    const auto decomposed = decomposeHomographyTsai(H);
+    ASSERT_TRUE(decomposed) << decomposed.message();
+    const TsaiDecomposition& r = *decomposed;
     EXPECT_EQ(r.multiplicity, 3);
     EXPECT_FALSE(r.normal_observable);
     EXPECT_EQ(r.count, 1);
@@ -170,7 +172,9 @@ TEST(Tsai, DltOfAPureRotationIsMultiplicityThree) {
     ASSERT_TRUE(test::project(s));
     const auto fit = fitHomographyDlt(s.m_d, s.m_c);
     ASSERT_TRUE(fit);
-    const TsaiResult r = decomposeHomographyTsai(fit->H);
+    const auto decomposed = decomposeHomographyTsai(fit->H);
+    ASSERT_TRUE(decomposed) << decomposed.message();
+    const TsaiDecomposition& r = *decomposed;
     EXPECT_EQ(r.multiplicity, 3) << k << " sigma " << r.sigma.transpose();
     const auto m = selectMotion(r, s.m_d, s.n_d);
     ASSERT_TRUE(m);
@@ -194,8 +198,9 @@ TEST(Tsai, TranslationAlongNormalIsMultiplicityTwo) {
     test::pointsOnPlane(s, rng, 5);
     ASSERT_TRUE(test::project(s));
     const Mat3 H = homographyFromMotion(s.cRd, s.ctd / s.d, s.n_d);
-    const TsaiResult r = decomposeHomographyTsai(H);
-    ASSERT_TRUE(r.ok());
+    const auto decomposed = decomposeHomographyTsai(H);
+    ASSERT_TRUE(decomposed) << decomposed.message();
+    const TsaiDecomposition& r = *decomposed;
     EXPECT_EQ(r.multiplicity, 2) << r.sigma.transpose();
     if (k % 2 == 0) {
       EXPECT_NEAR(r.sigma(1), r.sigma(2), 1e-12);
@@ -231,7 +236,9 @@ TEST(Tsai, RotationAndTranslationAlongCurrentNormalIsMultiplicityTwo) {
     test::pointsOnPlane(s, rng, 5);
     if (!test::project(s)) continue;
     const Mat3 H = homographyFromMotion(s.cRd, s.ctd / s.d, s.n_d);
-    const TsaiResult r = decomposeHomographyTsai(H);
+    const auto decomposed = decomposeHomographyTsai(H);
+    ASSERT_TRUE(decomposed) << decomposed.message();
+    const TsaiDecomposition& r = *decomposed;
     EXPECT_EQ(r.multiplicity, 2);
     const auto m = selectMotion(r, s.m_d, s.n_d);
     ASSERT_TRUE(m);
@@ -256,7 +263,9 @@ TEST(Tsai, NearlyRepeatedSingularValuesStayAccurate) {
     test::pointsOnPlane(s, rng, 5);
     ASSERT_TRUE(test::project(s));
     const Mat3 H = homographyFromMotion(s.cRd, s.ctd / s.d, s.n_d);
-    const TsaiResult r = decomposeHomographyTsai(H);
+    const auto decomposed = decomposeHomographyTsai(H);
+    ASSERT_TRUE(decomposed) << decomposed.message();
+    const TsaiDecomposition& r = *decomposed;
     expectCandidatesExplain(r, H, 1e-9);
     const auto m = selectMotion(r, s.m_d, s.n_d);
     ASSERT_TRUE(m);
@@ -270,7 +279,9 @@ TEST(Tsai, SelectionKeepsOnlyVisibleCandidates) {
   for (int k = 0; k < 100; ++k) {
     const auto s = randomPlanarScene(rng, 5);
     const Mat3 H = homographyFromMotion(s.cRd, s.ctd / s.d, s.n_d);
-    const TsaiResult r = decomposeHomographyTsai(H);
+    const auto decomposed = decomposeHomographyTsai(H);
+    ASSERT_TRUE(decomposed) << decomposed.message();
+    const TsaiDecomposition& r = *decomposed;
     int visible = 0;
     for (const PlanarMotion& m : r.candidates()) {
       bool all = true;
@@ -290,8 +301,9 @@ TEST(Tsai, NegatedHomographyHasNoVisibleSolution) {
   Rng rng(13);
   const auto s = randomPlanarScene(rng, 5);
   const Mat3 H = -homographyFromMotion(s.cRd, s.ctd / s.d, s.n_d);
-  const TsaiResult r = decomposeHomographyTsai(H);
-  ASSERT_TRUE(r.ok());
+  const auto decomposed = decomposeHomographyTsai(H);
+  ASSERT_TRUE(decomposed) << decomposed.message();
+  const TsaiDecomposition& r = *decomposed;
   expectCandidatesExplain(r, H, 1e-10);
   EXPECT_FALSE(selectMotion(r, s.m_d, s.n_d));
 }
@@ -299,16 +311,16 @@ TEST(Tsai, NegatedHomographyHasNoVisibleSolution) {
 TEST(Tsai, SingularOrNonFiniteHomographyFails) {
   Mat3 H = Mat3::Identity();
   H(2, 2) = 0.0;
-  TsaiResult r = decomposeHomographyTsai(H);
-  EXPECT_FALSE(r.ok());
-  EXPECT_EQ(r.failure, GeometryFailure::SingularMatrix);
-  EXPECT_EQ(r.count, 0);
-  EXPECT_FALSE(selectMotion(r, {}, Vec3::UnitZ()));
+  auto r = decomposeHomographyTsai(H);
+  EXPECT_FALSE(r);
+  EXPECT_EQ(r.failure(), core::Failure::SingularMatrix);
+  EXPECT_FALSE(selectMotion(TsaiDecomposition{}, {}, Vec3::UnitZ()));  // no candidates
   H(2, 2) = std::numeric_limits<double>::quiet_NaN();
   r = decomposeHomographyTsai(H);
-  EXPECT_EQ(r.failure, GeometryFailure::NonFiniteInput);
-  EXPECT_FALSE(decomposeHomographyTsai(Mat3::Zero()).ok());
-  EXPECT_FALSE(decomposeHomographyTsai(-Mat3::Identity()).ok());  // a reflection through the centre
+  EXPECT_EQ(r.failure(), core::Failure::NonFiniteInput);
+  EXPECT_EQ(decomposeHomographyTsai(Mat3::Zero()).failure(), core::Failure::SingularMatrix);
+  // A reflection through the centre
+  EXPECT_EQ(decomposeHomographyTsai(-Mat3::Identity()).failure(), core::Failure::NoValidSolution);
 }
 
 TEST(Tsai, OptionsValidate) {

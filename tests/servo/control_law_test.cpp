@@ -23,8 +23,8 @@ const PlanarScene kM1Scene = test::sceneWithPoint(Vec3::UnitZ(), 3.0, Vec2(0.25 
 
 TwoHalfDTask taskAt(const Pose& dMc, TaskVariant variant, const PlanarScene& scene = kM1Scene) {
   const auto task = twoHalfDTask(measure(scene, dMc), {.variant = variant, .d_star = scene.d_star});
-  EXPECT_TRUE(task.ok());
-  return *task.value;
+  EXPECT_TRUE(task.has_value());
+  return *task;
 }
 
 // ------------------------------------------------------------------------------------------ (6.26)
@@ -48,10 +48,10 @@ TEST(ReducedLaw, DemandOpposesEachDisplacementWithTheThesisGains) {
       // Several samples at the same pose: P and I push back, D is zero.
       for (int k = 0; k < 3; ++k) {
         const auto cmd = ctrl.update(task);
-        ASSERT_TRUE(cmd.ok());
-        EXPECT_LT(c.sign * cmd.value->nu_r[c.component], 0.0)
+        ASSERT_TRUE(cmd.has_value());
+        EXPECT_LT(c.sign * cmd->nu_r[c.component], 0.0)
             << "variant " << static_cast<int>(variant) << " t " << c.t.transpose() << " psi " << c.psi
-            << " nu_r " << cmd.value->nu_r.transpose();
+            << " nu_r " << cmd->nu_r.transpose();
       }
     }
   }
@@ -69,8 +69,8 @@ TEST(ReducedLaw, KinematicLoopReturnsToTheStart) {
     Pose dMc = poseFromRpyAndPosition(Vec3(0, 0, 0.3), Vec3(0.3, -0.2, 0.25));
     for (int k = 0; k < 400; ++k) {
       const auto cmd = ctrl.update(taskAt(dMc, variant));
-      ASSERT_TRUE(cmd.ok());
-      dMc = dMc * se3Exp(reductionMatrix() * cmd.value->nu_r * opt.pid.T_s);
+      ASSERT_TRUE(cmd.has_value());
+      dMc = dMc * se3Exp(reductionMatrix() * cmd->nu_r * opt.pid.T_s);
     }
     EXPECT_LT(dMc.t.norm(), 1e-6);
     EXPECT_LT(thetaUFromRotation(dMc.R).norm(), 1e-6);
@@ -93,9 +93,9 @@ TEST(ReducedLaw, UnderAPersistentTiltOnlyTheCompensatedTaskHoldsStation) {
     for (int k = 0; k < 600; ++k) {
       const Pose dMc = poseFromRpyAndPosition(Vec3(phi, theta, psi), p);
       const auto cmd = ctrl.update(taskAt(dMc, variant));
-      ASSERT_TRUE(cmd.ok());
-      p += dMc.R * cmd.value->nu_r.head<3>() * opt.pid.T_s;
-      psi += cmd.value->nu_r[3] * opt.pid.T_s;
+      ASSERT_TRUE(cmd.has_value());
+      p += dMc.R * cmd->nu_r.head<3>() * opt.pid.T_s;
+      psi += cmd->nu_r[3] * opt.pid.T_s;
     }
     if (variant == TaskVariant::thesis) {
       EXPECT_NEAR(p.x(), -3.0 * std::tan(theta), 0.2 * 3.0 * std::tan(theta));
@@ -112,13 +112,13 @@ TEST(ReducedLaw, SingularReducedMatrixFailsAndLeavesThePidAlone) {
   TwoHalfDTask singular = taskAt(poseFromRpyAndPosition(Vec3::Zero(), Vec3(0.1, 0, 0)), TaskVariant::thesis);
   singular.L.col(5).setZero();
   const auto failed = ctrl.update(singular);
-  EXPECT_FALSE(failed.ok());
-  EXPECT_EQ(failed.reason, Failure::singular_interaction);
+  EXPECT_FALSE(failed.has_value());
+  EXPECT_EQ(failed.failure(), core::Failure::SingularInteraction);
   const TwoHalfDTask task = taskAt(poseFromRpyAndPosition(Vec3::Zero(), Vec3(0.1, 0, 0)), TaskVariant::thesis);
   const auto cmd = ctrl.update(task);
-  ASSERT_TRUE(cmd.ok());
-  EXPECT_LT((cmd.value->pid.integral - task.e * 0.2).norm(), 1e-15);
-  EXPECT_LT(cmd.value->pid.e_dot.norm(), 1e-15);
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_LT((cmd->pid.integral - task.e * 0.2).norm(), 1e-15);
+  EXPECT_LT(cmd->pid.e_dot.norm(), 1e-15);
 }
 
 TEST(ReducedLaw, FreeFunctionIsMinusLambdaPinvTimesTerm) {
@@ -139,9 +139,9 @@ TEST(ProportionalLaw, InvertsLAndLeavesOmegaLUnchanged) {
     const TwoHalfDTask task = taskAt(dMc, TaskVariant::thesis, scene);
     const double lambda = 0.7;
     const auto cmd = proportionalLaw(task, Vec6::Ones(), lambda);
-    ASSERT_TRUE(cmd.ok());
-    EXPECT_LT((task.L * cmd.value->nu + lambda * task.e).norm(), 1e-12);                  // (6.18) with K = I
-    EXPECT_LT((cmd.value->nu.tail<3>() + lambda * task.e.tail<3>()).norm(), 1e-12);        // (6.21)
+    ASSERT_TRUE(cmd.has_value());
+    EXPECT_LT((task.L * cmd->nu + lambda * task.e).norm(), 1e-12);                  // (6.18) with K = I
+    EXPECT_LT((cmd->nu.tail<3>() + lambda * task.e.tail<3>()).norm(), 1e-12);        // (6.21)
   }
 }
 
@@ -149,16 +149,16 @@ TEST(ProportionalLaw, DemandsRollAndPitchRatesTheVehicleCannotApply) {
   // A rolled and pitched camera at the start: the six-d.o.f. law asks for p and q (6.2.1).
   const TwoHalfDTask task = taskAt(poseFromRpyAndPosition(Vec3(0.05, -0.04, 0), Vec3::Zero()), TaskVariant::thesis);
   const auto cmd = proportionalLaw(task);
-  ASSERT_TRUE(cmd.ok());
-  EXPECT_LT(cmd.value->pq[0], 0.0);  // rolled +: roll back
-  EXPECT_GT(cmd.value->pq[1], 0.0);  // pitched -: pitch back
-  EXPECT_EQ(cmd.value->nu_r, Vec4(cmd.value->nu[0], cmd.value->nu[1], cmd.value->nu[2], cmd.value->nu[5]));
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_LT(cmd->pq[0], 0.0);  // rolled +: roll back
+  EXPECT_GT(cmd->pq[1], 0.0);  // pitched -: pitch back
+  EXPECT_EQ(cmd->nu_r, Vec4(cmd->nu[0], cmd->nu[1], cmd->nu[2], cmd->nu[5]));
 }
 
 TEST(ProportionalLaw, TiltCompensatedTaskHasNoInverse) {
   const auto cmd = proportionalLaw(taskAt(Pose::identity(), TaskVariant::tilt_compensated));
-  EXPECT_FALSE(cmd.ok());
-  EXPECT_EQ(cmd.reason, Failure::singular_interaction);
+  EXPECT_FALSE(cmd.has_value());
+  EXPECT_EQ(cmd.failure(), core::Failure::SingularInteraction);
 }
 
 // ---------------------------------------------------------------------------------- (7.5-7.7, 7.1)
@@ -204,16 +204,16 @@ TEST(CentresOfGravity, MeansAndTooFewPoints) {
   const std::vector<Vec2> s{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const std::vector<Vec2> d{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
   const auto g = centresOfGravity(s, d);
-  ASSERT_TRUE(g.ok());
-  EXPECT_EQ(g.value->s_g, Vec2(0.5, 0.5));
-  EXPECT_EQ(g.value->s_g_star, Vec2(1.0, 1.0));
-  EXPECT_EQ(g.value->count, 4);
+  ASSERT_TRUE(g.has_value());
+  EXPECT_EQ(g->s_g, Vec2(0.5, 0.5));
+  EXPECT_EQ(g->s_g_star, Vec2(1.0, 1.0));
+  EXPECT_EQ(g->count, 4);
   const auto few = centresOfGravity(std::span(s).first(3), std::span(d).first(3));
-  EXPECT_FALSE(few.ok());
-  EXPECT_EQ(few.reason, Failure::too_few_points);
+  EXPECT_FALSE(few.has_value());
+  EXPECT_EQ(few.failure(), core::Failure::TooFewPoints);
   CogController ctrl;
   const auto cmd = ctrl.update(std::span(s).first(3), std::span(d).first(3), 1.0);
-  EXPECT_EQ(cmd.reason, Failure::too_few_points);
+  EXPECT_EQ(cmd.failure(), core::Failure::TooFewPoints);
 }
 
 TEST(CogLaw, RestoringSignOpposesTheDisplacementAndThePrintedSignDoesNot) {
@@ -225,24 +225,24 @@ TEST(CogLaw, RestoringSignOpposesTheDisplacementAndThePrintedSignDoesNot) {
     const std::vector<Vec2> s = scene.seenFrom(dx);
     const auto a = restoring.update(s, scene.desired, 1.0);
     const auto b = printed.update(s, scene.desired, 1.0);
-    ASSERT_TRUE(a.ok() && b.ok());
-    EXPECT_NEAR(a.value->Z_g, 1.1, 1e-15);
+    ASSERT_TRUE(a.has_value() && b.has_value());
+    EXPECT_NEAR(a->Z_g, 1.1, 1e-15);
     const int i = dx.x() != 0.0 ? 0 : 1;
-    EXPECT_LT(a.value->beta_gamma[i] * dx[i], 0.0);
-    EXPECT_GT(b.value->beta_gamma[i] * dx[i], 0.0);
+    EXPECT_LT(a->beta_gamma[i] * dx[i], 0.0);
+    EXPECT_GT(b->beta_gamma[i] * dx[i], 0.0);
     // -lambda L^+ e = +Z_g e (A10): the proportional part is -K_p dx exactly on a flat scene.
     const double Kp = thesisCogGains().K_P[i];
     const double Ki = thesisCogGains().K_I[i];
-    EXPECT_NEAR(a.value->beta_gamma[i], -(Kp + Ki * 0.2) * dx[i], 1e-12);
+    EXPECT_NEAR(a->beta_gamma[i], -(Kp + Ki * 0.2) * dx[i], 1e-12);
   }
 }
 
 TEST(CogLaw, DepthFollowsDetH) {
   CogController ctrl;
   const auto cmd = ctrl.update(Vec2(0.01, 0), Vec2::Zero(), 0.9);
-  ASSERT_TRUE(cmd.ok());
-  EXPECT_NEAR(cmd.value->Z_g, 1.1 * 0.9, 1e-15);  // (7.7)
-  EXPECT_EQ(ctrl.update(Vec2::Zero(), Vec2::Zero(), 0.0).reason, Failure::point_behind_camera);
+  ASSERT_TRUE(cmd.has_value());
+  EXPECT_NEAR(cmd->Z_g, 1.1 * 0.9, 1e-15);  // (7.7)
+  EXPECT_EQ(ctrl.update(Vec2::Zero(), Vec2::Zero(), 0.0).failure(), core::Failure::PointBehindCamera);
 }
 
 TEST(CogLaw, ClosedLoopRestoresWithTheCorrectedSignAndDivergesWithThePrinted) {
@@ -251,7 +251,7 @@ TEST(CogLaw, ClosedLoopRestoresWithTheCorrectedSignAndDivergesWithThePrinted) {
   auto loop = [&](bool printed_sign) {
     CogController ctrl(CogLawOptions{.printed_sign = printed_sign});
     return peakDistanceAfter(Vec2(0.1, -0.05), 150.0, [&](const Vec2& x, const Vec2&) {
-      return ctrl.update(scene.seenFrom(x), scene.desired, 1.0).value->beta_gamma;
+      return ctrl.update(scene.seenFrom(x), scene.desired, 1.0)->beta_gamma;
     });
   };
   EXPECT_LT(loop(false), 0.01);
@@ -302,10 +302,10 @@ TEST(ImageBasedLaw, KinematicLoopConvergesToTheDesiredPose) {
       Z.push_back(X_c.z());
     }
     const auto cmd = imageBasedLaw(s, s_star, Z);
-    ASSERT_TRUE(cmd.ok());
+    ASSERT_TRUE(cmd.has_value());
     // Least squares: L^T (L T_c + lambda e) = 0.
-    EXPECT_LT((cmd.value->L.transpose() * (cmd.value->L * cmd.value->T_c + cmd.value->e)).norm(), 1e-10);
-    dMc = dMc * se3Exp(cmd.value->T_c * dt);
+    EXPECT_LT((cmd->L.transpose() * (cmd->L * cmd->T_c + cmd->e)).norm(), 1e-10);
+    dMc = dMc * se3Exp(cmd->T_c * dt);
   }
   EXPECT_LT(dMc.t.norm(), 1e-6);
   EXPECT_LT(thetaUFromRotation(dMc.R).norm(), 1e-6);
@@ -315,15 +315,15 @@ TEST(ImageBasedLaw, ExpectedFailuresComeBackWithAReason) {
   const PointTarget target;
   const std::vector<Vec2> s = target.desired();
   const std::vector<double> Z(4, 1.0);
-  EXPECT_EQ(imageBasedLaw(std::span(s).first(3), std::span(s).first(3), std::span(Z).first(3)).reason,
-            Failure::too_few_points);
+  EXPECT_EQ(imageBasedLaw(std::span(s).first(3), std::span(s).first(3), std::span(Z).first(3)).failure(),
+            core::Failure::TooFewPoints);
   const std::vector<Vec2> same(4, Vec2(0.1, 0.1));
-  EXPECT_EQ(imageBasedLaw(same, same, Z).reason, Failure::singular_interaction);
+  EXPECT_EQ(imageBasedLaw(same, same, Z).failure(), core::Failure::SingularInteraction);
   const std::vector<double> behind{1.0, 1.0, -1.0, 1.0};
-  EXPECT_EQ(imageBasedLaw(s, s, behind).reason, Failure::point_behind_camera);
+  EXPECT_EQ(imageBasedLaw(s, s, behind).failure(), core::Failure::PointBehindCamera);
   const auto at_goal = imageBasedLaw(s, s, Z);
-  ASSERT_TRUE(at_goal.ok());
-  EXPECT_LT(at_goal.value->T_c.norm(), 1e-15);
+  ASSERT_TRUE(at_goal.has_value());
+  EXPECT_LT(at_goal->T_c.norm(), 1e-15);
 }
 
 TEST(LawOptions, ValidateNamesTheProblem) {

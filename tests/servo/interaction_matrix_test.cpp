@@ -34,9 +34,9 @@ Mat3 randomRotation(Rng& rng, double angle) {
 void expectTaskJacobian(const PlanarScene& scene, const Pose& dMc, const TaskOptions& opt, const Vec6& nu) {
   const auto t0 = twoHalfDTask(measure(scene, dMc), opt);
   const auto t1 = twoHalfDTask(measure(scene, dMc * se3Exp(nu * kDt)), opt);
-  ASSERT_TRUE(t0.ok() && t1.ok());
-  const Vec6 fd = (t1.value->e - t0.value->e) / kDt;
-  const Vec6 an = t0.value->L * nu;
+  ASSERT_TRUE(t0.has_value() && t1.has_value());
+  const Vec6 fd = (t1->e - t0->e) / kDt;
+  const Vec6 an = t0->L * nu;
   EXPECT_LT((fd - an).norm(), 2e-5 * (1.0 + an.norm())) << "fd " << fd.transpose() << "\nL nu " << an.transpose();
 }
 
@@ -118,7 +118,7 @@ TEST(TwoHalfDInteraction, MatchesFiniteDifferencesAtFortyDegrees) {
   for (int i = 0; i < 50; ++i) {
     const PlanarScene scene = test::randomScene(rng, 0.3);
     const Pose dMc{randomRotation(rng, 40.0 * M_PI / 180.0), Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 0.0)};
-    if (!twoHalfDTask(measure(scene, dMc), {.d_star = scene.d_star}).ok()) continue;
+    if (!twoHalfDTask(measure(scene, dMc), {.d_star = scene.d_star}).has_value()) continue;
     expectTaskJacobian(scene, dMc, {.variant = TaskVariant::thesis, .d_star = scene.d_star}, randomTwist(rng));
     ++tested;
   }
@@ -132,7 +132,7 @@ TEST(TwoHalfDInteraction, MatchesFiniteDifferencesOnRandomPoses) {
     const PlanarScene scene = test::randomScene(rng);
     const Pose dMc{randomRotation(rng, rng.uniform(0.0, 1.0)),
                    Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3))};
-    if (!twoHalfDTask(measure(scene, dMc), {.d_star = scene.d_star}).ok()) continue;
+    if (!twoHalfDTask(measure(scene, dMc), {.d_star = scene.d_star}).has_value()) continue;
     expectTaskJacobian(scene, dMc, {.variant = TaskVariant::thesis, .d_star = scene.d_star}, randomTwist(rng));
     ++tested;
   }
@@ -148,7 +148,7 @@ TEST(TiltCompensatedInteraction, MatchesFiniteDifferences) {
     const Pose dMc = test::poseFromRpyAndPosition(
         rpy, Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)));
     const TaskOptions opt{.variant = TaskVariant::tilt_compensated, .d_star = scene.d_star};
-    if (!twoHalfDTask(measure(scene, dMc), opt).ok()) continue;
+    if (!twoHalfDTask(measure(scene, dMc), opt).has_value()) continue;
     expectTaskJacobian(scene, dMc, opt, randomTwist(rng));
     ++tested;
   }

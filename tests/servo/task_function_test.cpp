@@ -26,9 +26,9 @@ TEST(TwoHalfDTask, ZeroAtTheStart) {
     const PlanarScene scene = test::randomScene(rng);
     for (TaskVariant v : {TaskVariant::thesis, TaskVariant::tilt_compensated}) {
       const auto task = twoHalfDTask(measure(scene, Pose::identity()), {.variant = v, .d_star = scene.d_star});
-      ASSERT_TRUE(task.ok());
-      EXPECT_LT(task.value->e.norm(), 1e-15);
-      EXPECT_LT(task.value->e.tail<3>().norm(), 1e-15);  // Omega l = 0
+      ASSERT_TRUE(task.has_value());
+      EXPECT_LT(task->e.norm(), 1e-15);
+      EXPECT_LT(task->e.tail<3>().norm(), 1e-15);  // Omega l = 0
     }
   }
 }
@@ -41,12 +41,12 @@ TEST(TwoHalfDTask, ThesisTaskIsTheGeometry) {
                                             Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)));
     const TwoHalfDMeasurement meas = measure(scene, dMc);
     const auto task = twoHalfDTask(meas, {.d_star = scene.d_star});
-    ASSERT_TRUE(task.ok());
+    ASSERT_TRUE(task.has_value());
     const Vec3 X_c = dMc.inverse() * scene.P_d;
-    EXPECT_NEAR(task.value->Z, X_c.z(), 1e-12);  // Z = rho d* (6.13)
+    EXPECT_NEAR(task->Z, X_c.z(), 1e-12);  // Z = rho d* (6.13)
     EXPECT_NEAR(*depthFromRatio(meas.Z_ratio, scene.n_d, meas.m_star, scene.d_star), X_c.z(), 1e-12);
-    EXPECT_NEAR(task.value->e[2], std::log(X_c.z() / scene.P_d.z()), 1e-12);
-    EXPECT_LT((task.value->e.tail<3>() - thetaUFromRotation(dMc.R)).norm(), 1e-12);  // theta-u of cRd^T
+    EXPECT_NEAR(task->e[2], std::log(X_c.z() / scene.P_d.z()), 1e-12);
+    EXPECT_LT((task->e.tail<3>() - thetaUFromRotation(dMc.R)).norm(), 1e-12);  // theta-u of cRd^T
   }
 }
 
@@ -56,17 +56,17 @@ TEST(TwoHalfDTask, PureTiltAtTheStartMovesOnlyTheThesisTask) {
     const TwoHalfDMeasurement meas = measure(kCentreScene, poseFromRpyAndPosition(rpy, Vec3::Zero()));
     const auto tilt = twoHalfDTask(meas, {.variant = TaskVariant::tilt_compensated, .d_star = 3.0});
     const auto thesis = twoHalfDTask(meas, {.variant = TaskVariant::thesis, .d_star = 3.0});
-    ASSERT_TRUE(tilt.ok() && thesis.ok());
-    EXPECT_LT(tilt.value->e.norm(), 1e-14) << rpy.transpose();
+    ASSERT_TRUE(tilt.has_value() && thesis.has_value());
+    EXPECT_LT(tilt->e.norm(), 1e-14) << rpy.transpose();
     // The point below a camera pitched by theta is seen at x = -tan(theta); rolled by phi, at
     // y = tan(phi).
     if (rpy.x() == 0.0) {
-      EXPECT_NEAR(thesis.value->e[0], -std::tan(rpy.y()), 1e-14);
+      EXPECT_NEAR(thesis->e[0], -std::tan(rpy.y()), 1e-14);
     }
     if (rpy.y() == 0.0) {
-      EXPECT_NEAR(thesis.value->e[1], std::tan(rpy.x()), 1e-14);
+      EXPECT_NEAR(thesis->e[1], std::tan(rpy.x()), 1e-14);
     }
-    EXPECT_GT(thesis.value->e.head<2>().norm(), 0.5 * std::tan(rpy.head<2>().norm()));
+    EXPECT_GT(thesis->e.head<2>().norm(), 0.5 * std::tan(rpy.head<2>().norm()));
   }
 }
 
@@ -78,9 +78,9 @@ TEST(TwoHalfDTask, ThesisTaskIsZeroDStarTanThetaOffStation) {
   const TwoHalfDMeasurement meas = measure(kCentreScene, poseFromRpyAndPosition(Vec3(0, theta, 0), Vec3(dx, 0, 0)));
   const auto thesis = twoHalfDTask(meas, {.variant = TaskVariant::thesis, .d_star = 3.0});
   const auto tilt = twoHalfDTask(meas, {.variant = TaskVariant::tilt_compensated, .d_star = 3.0});
-  ASSERT_TRUE(thesis.ok() && tilt.ok());
-  EXPECT_NEAR(thesis.value->e[0], 0.0, 1e-14);
-  EXPECT_NEAR(tilt.value->e[0], -dx / 3.0, 1e-14);
+  ASSERT_TRUE(thesis.has_value() && tilt.has_value());
+  EXPECT_NEAR(thesis->e[0], 0.0, 1e-14);
+  EXPECT_NEAR(tilt->e[0], -dx / 3.0, 1e-14);
   EXPECT_NEAR(std::abs(dx), 0.1415, 1e-3);  // 14 cm at d* = 3 m, as A9 derives for run 2
 }
 
@@ -94,10 +94,10 @@ TEST(TwoHalfDTask, TiltCompensatedTaskIgnoresRollAndPitchAnywhere) {
     const auto level = twoHalfDTask(measure(scene, poseFromRpyAndPosition(Vec3(0, 0, psi), t)), opt);
     const auto tilted = twoHalfDTask(
         measure(scene, poseFromRpyAndPosition(Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), psi), t)), opt);
-    ASSERT_TRUE(level.ok() && tilted.ok());
-    EXPECT_LT((level.value->e - tilted.value->e).norm(), 1e-12);
-    EXPECT_NEAR(level.value->e[5], psi, 1e-14);
-    EXPECT_NEAR(level.value->e[2], std::log((scene.d_star - scene.n_d.dot(t)) / scene.d_star), 1e-14);
+    ASSERT_TRUE(level.has_value() && tilted.has_value());
+    EXPECT_LT((level->e - tilted->e).norm(), 1e-12);
+    EXPECT_NEAR(level->e[5], psi, 1e-14);
+    EXPECT_NEAR(level->e[2], std::log((scene.d_star - scene.n_d.dot(t)) / scene.d_star), 1e-14);
   }
 }
 
@@ -106,8 +106,8 @@ TEST(TwoHalfDTask, YawOfAFrontoParallelSceneIsThetaU) {
   const TwoHalfDMeasurement meas = measure(kM1Scene, poseFromRpyAndPosition(Vec3(0, 0, psi), Vec3::Zero()));
   for (TaskVariant v : {TaskVariant::thesis, TaskVariant::tilt_compensated}) {
     const auto task = twoHalfDTask(meas, {.variant = v, .d_star = 3.0});
-    ASSERT_TRUE(task.ok());
-    EXPECT_LT((task.value->e.tail<3>() - Vec3(0, 0, psi)).norm(), 1e-14);
+    ASSERT_TRUE(task.has_value());
+    EXPECT_LT((task->e.tail<3>() - Vec3(0, 0, psi)).norm(), 1e-14);
   }
 }
 
@@ -116,15 +116,15 @@ TEST(TwoHalfDTask, DegenerateInputsFailWithAReason) {
   meas.det_H = -0.5;
   for (TaskVariant v : {TaskVariant::thesis, TaskVariant::tilt_compensated}) {
     const auto task = twoHalfDTask(meas, {.variant = v});
-    EXPECT_FALSE(task.ok());
-    EXPECT_EQ(task.reason, Failure::point_behind_camera);
+    EXPECT_FALSE(task.has_value());
+    EXPECT_EQ(task.failure(), core::Failure::PointBehindCamera);
   }
   meas = measure(kM1Scene, Pose::identity());
   meas.Z_ratio = 0.0;
-  EXPECT_EQ(twoHalfDTask(meas, {.depth = DepthSource::ratio}).reason, Failure::point_behind_camera);
+  EXPECT_EQ(twoHalfDTask(meas, {.depth = DepthSource::ratio}).failure(), core::Failure::PointBehindCamera);
   meas = measure(kM1Scene, Pose::identity());
   meas.cRd = rotationFromRpy(Vec3(0.1, M_PI / 2, 0.2)).transpose();
-  EXPECT_EQ(twoHalfDTask(meas, {.variant = TaskVariant::tilt_compensated}).reason, Failure::degenerate_attitude);
+  EXPECT_EQ(twoHalfDTask(meas, {.variant = TaskVariant::tilt_compensated}).failure(), core::Failure::DegenerateAttitude);
   EXPECT_FALSE(depthFromRho(1.0, -Vec3::UnitZ(), Vec2::Zero(), 3.0));
   EXPECT_FALSE(depthFromRatio(1.0, Vec3::UnitZ(), Vec2::Zero(), 3.0) == std::nullopt);
 }

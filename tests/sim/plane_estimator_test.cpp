@@ -64,15 +64,15 @@ TEST(PlaneEstimator, FailsWhenEveryDecompositionPutsAPointBehindACamera) {
   const auto fit = geometry::fitHomographyDlt(m_d, m_c);
   ASSERT_TRUE(fit);
   const auto tsai = geometry::decomposeHomographyTsai(fit->H);
-  ASSERT_TRUE(tsai.ok());
-  ASSERT_EQ(tsai.count, 4);
-  ASSERT_FALSE(geometry::selectMotion(tsai, m_d, Vec3::UnitZ()));
+  ASSERT_TRUE(tsai);
+  ASSERT_EQ(tsai->count, 4);
+  ASSERT_FALSE(geometry::selectMotion(*tsai, m_d, Vec3::UnitZ()));
 
   PlaneEstimator est({});
   Rng rng(1);
   const auto r = est.estimate(m_d, m_c, m_d[4], m_c[4], rng);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.failure(), geometry::GeometryFailure::NoValidSolution);
+  EXPECT_EQ(r.failure(), core::Failure::NoValidSolution);
   EXPECT_NE(std::string(r.message()).find("in front"), std::string::npos);
 }
 

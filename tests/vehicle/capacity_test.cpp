@@ -31,7 +31,7 @@ TEST(Capacity, HoldEquilibriumIsAnEquilibrium) {
   smooth.B_sign_u.setZero();
   const SixDofModel smooth_model(smooth);
   ASSERT_LT(smooth_model.nuDot(s.eta, s.nu, Vc_W, eq->U).norm(), 1e-9);
-  ASSERT_TRUE(propagate(smooth_model, s, Vc_W, eq->U, 0.2).ok());
+  ASSERT_TRUE(propagate(smooth_model, s, Vc_W, eq->U, 0.2).has_value());
   EXPECT_LT(s.nu.norm(), 1e-9);
   EXPECT_LT(s.eta.head<3>().norm(), 1e-9);
   // SPEC A9: run 2 tilts the printed model by degrees (about -0.9 deg roll, +2.7 deg pitch).

@@ -55,7 +55,7 @@ TEST(Propagator, ConvergesAtFourthOrder) {
   const Vec3 Vc_W(-0.6, -0.2, -0.2);
   const auto run = [&](double h) {
     VehicleState s = s0;
-    EXPECT_TRUE(propagate(model, s, Vc_W, U, 2.0, h).ok());
+    EXPECT_TRUE(propagate(model, s, Vc_W, U, 2.0, h).has_value());
     Eigen::Matrix<double, 12, 1> x;
     x << s.eta, s.nu;
     return x;
@@ -70,17 +70,17 @@ TEST(Propagator, DurationNotAMultipleOfTheStepEndsWithAShortStep) {
   const SixDofModel model(test::angusParams());
   VehicleState a, b;
   const Vec4 U(1, 0.5, 0.3, -0.2);
-  const PropagateResult r = propagate(model, a, Vec3::Zero(), U, 0.195, 0.01);
-  EXPECT_TRUE(r.ok());
-  EXPECT_EQ(r.steps, 20);
-  EXPECT_DOUBLE_EQ(r.time_s, 0.195);
+  const auto r = propagate(model, a, Vec3::Zero(), U, 0.195, 0.01);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->steps, 20);
+  EXPECT_DOUBLE_EQ(r->time_s, 0.195);
   // The same motion in many small steps.
-  ASSERT_TRUE(propagate(model, b, Vec3::Zero(), U, 0.195, 0.195 / 200).ok());
+  ASSERT_TRUE(propagate(model, b, Vec3::Zero(), U, 0.195, 0.195 / 200).has_value());
   EXPECT_LT((a.nu - b.nu).norm(), 1e-10);
   EXPECT_LT((a.eta - b.eta).norm(), 1e-10);
   // Zero duration leaves the state alone.
   VehicleState c = a;
-  EXPECT_EQ(propagate(model, c, Vec3::Zero(), U, 0.0).steps, 0);
+  EXPECT_EQ(propagate(model, c, Vec3::Zero(), U, 0.0)->steps, 0);
   EXPECT_EQ(c.nu, a.nu);
 }
 
@@ -89,8 +89,8 @@ TEST(Propagator, ConsecutiveCallsEqualOneLongCall) {
   VehicleState a, b;
   const Vec3 Vc_W(-0.2, -0.5, 0);
   const Vec4 U(0.4, 0.4, 0.9, 0);
-  for (int k = 0; k < 30; ++k) ASSERT_TRUE(propagate(model, a, Vc_W, U, 0.2 / 30, 0.2 / 30).ok());
-  ASSERT_TRUE(propagate(model, b, Vc_W, U, 0.2, 0.2 / 30).ok());
+  for (int k = 0; k < 30; ++k) ASSERT_TRUE(propagate(model, a, Vc_W, U, 0.2 / 30, 0.2 / 30).has_value());
+  ASSERT_TRUE(propagate(model, b, Vc_W, U, 0.2, 0.2 / 30).has_value());
   EXPECT_LT((a.eta - b.eta).norm(), 1e-14);
   EXPECT_LT((a.nu - b.nu).norm(), 1e-14);
 }
@@ -100,7 +100,7 @@ TEST(Propagator, KinematicsMoveThePoseInTheEarthFrame) {
   const SurgeSwayModel model(test::angusReducedParams());
   VehicleState s;
   s.eta[5] = M_PI / 2;
-  ASSERT_TRUE(propagate(model, s, Vec3::Zero(), Vec4(1, 1, 0, 0), 5.0).ok());
+  ASSERT_TRUE(propagate(model, s, Vec3::Zero(), Vec4(1, 1, 0, 0), 5.0).has_value());
   EXPECT_GT(s.eta[1], 0.5);
   EXPECT_NEAR(s.eta[0], 0.0, 1e-12);
 }
@@ -109,16 +109,16 @@ TEST(Propagator, ReportsNonFiniteInputsAndStates) {
   const SixDofModel model(test::angusParams());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   VehicleState s;
-  EXPECT_EQ(propagate(model, s, Vec3(nan, 0, 0), Vec4::Zero(), 1.0).status, PropagateStatus::non_finite_input);
-  EXPECT_EQ(propagate(model, s, Vec3::Zero(), Vec4(0, nan, 0, 0), 1.0).status, PropagateStatus::non_finite_input);
+  EXPECT_EQ(propagate(model, s, Vec3(nan, 0, 0), Vec4::Zero(), 1.0).failure(), core::Failure::NonFiniteInput);
+  EXPECT_EQ(propagate(model, s, Vec3::Zero(), Vec4(0, nan, 0, 0), 1.0).failure(), core::Failure::NonFiniteInput);
   EXPECT_TRUE(s.nu.isZero());
   // An absurd input (unsaturated, 1e200) overflows the quadratic drag: reported, and the state
   // is the last finite one.
-  const PropagateResult r = propagate(model, s, Vec3::Zero(), Vec4(1e200, 1e200, 0, 0), 1.0);
-  EXPECT_EQ(r.status, PropagateStatus::non_finite_state);
+  const auto r = propagate(model, s, Vec3::Zero(), Vec4(1e200, 1e200, 0, 0), 1.0);
+  EXPECT_EQ(r.failure(), core::Failure::NonFiniteState);
+  EXPECT_NE(r.message().find("non-finite state at t = "), std::string_view::npos) << r.message();
   EXPECT_TRUE(s.eta.allFinite());
   EXPECT_TRUE(s.nu.allFinite());
-  EXPECT_LT(r.time_s, 1.0);
 }
 
 TEST(Propagator, ReportsTheEulerSingularity) {
@@ -126,10 +126,12 @@ TEST(Propagator, ReportsTheEulerSingularity) {
   const SurgeSwayModel model(test::angusReducedParams());
   VehicleState s;
   s.nu[4] = 1.0;  // q = 1 rad/s: theta reaches pi/2 at t = 1.5708 s
-  const PropagateResult r = propagate(model, s, Vec3::Zero(), Vec4::Zero(), 3.0, 1e-4);
-  EXPECT_EQ(r.status, PropagateStatus::euler_singularity);
-  EXPECT_NEAR(r.time_s, M_PI / 2, 1e-3);
+  const auto r = propagate(model, s, Vec3::Zero(), Vec4::Zero(), 3.0, 1e-4);
+  EXPECT_EQ(r.failure(), core::Failure::EulerSingularity);
+  // The state is the last regular one, just short of pi/2, reached at t = theta (q = 1 rad/s).
   EXPECT_LT(s.eta[4], M_PI / 2);
+  EXPECT_NEAR(s.eta[4], M_PI / 2, 1e-3);
+  EXPECT_NE(r.message().find("at t = 1.57"), std::string_view::npos) << r.message();
 }
 
 }  // namespace

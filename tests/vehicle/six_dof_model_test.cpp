@@ -112,7 +112,7 @@ TEST(SixDofModel, RisesAtTheClosedFormTerminalHeaveSpeed) {
   const SixDofParams p = angusParams();
   const SixDofModel model(p);
   VehicleState s;
-  ASSERT_TRUE(propagate(model, s, kNoCurrent, kNoThrust, 120.0).ok());
+  ASSERT_TRUE(propagate(model, s, kNoCurrent, kNoThrust, 120.0).has_value());
   const double w_terminal = -terminalSpeed(p.D[2], (p.B - p.W) / -p.B0(2, 2));
   EXPECT_NEAR(w_terminal, -0.007546, 1e-5);
   EXPECT_NEAR(s.nu[2], w_terminal, 1e-3 * std::abs(w_terminal));
@@ -136,7 +136,7 @@ TEST(SixDofModel, FullForwardThrustReachesTheClosedFormSurgeSpeed) {
     neutral.W = neutral.B;
     const SixDofModel model(neutral);
     VehicleState s;
-    ASSERT_TRUE(propagate(model, s, kNoCurrent, full, 80.0).ok());
+    ASSERT_TRUE(propagate(model, s, kNoCurrent, full, 80.0).has_value());
     EXPECT_NEAR(s.nu[0], u_terminal, 1e-7);
     EXPECT_GT(s.eta[4], 0.05);  // it does pitch nose up, and that does not matter
     EXPECT_GT(s.nu[2], 0.0);    // B(3,1) u/|u| pushes it down
@@ -145,7 +145,7 @@ TEST(SixDofModel, FullForwardThrustReachesTheClosedFormSurgeSpeed) {
     // The printed W, B: (B - W) s(theta) ~ 4 x 0.13 = 0.5 N of 700, below 1e-3 in speed.
     const SixDofModel model(p);
     VehicleState s;
-    ASSERT_TRUE(propagate(model, s, kNoCurrent, full, 80.0).ok());
+    ASSERT_TRUE(propagate(model, s, kNoCurrent, full, 80.0).has_value());
     EXPECT_NEAR(s.nu[0], u_terminal, 1e-3 * u_terminal);
   }
 }
@@ -170,7 +170,7 @@ TEST(SixDofModel, EnergyDecaysWithoutThrustOrCurrent) {
     const double e0 = energy(s);
     double e_prev = e0;
     for (int k = 0; k < 60; ++k) {
-      ASSERT_TRUE(propagate(model, s, kNoCurrent, kNoThrust, 1.0).ok());
+      ASSERT_TRUE(propagate(model, s, kNoCurrent, kNoThrust, 1.0).has_value());
       const double e = energy(s);
       EXPECT_LE(e, e_prev * (1.0 + 1e-9)) << "run " << run << " t " << k + 1;
       e_prev = e;

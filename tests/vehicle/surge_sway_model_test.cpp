@@ -39,7 +39,7 @@ TEST(SurgeSwayModel, TerminalSpeedsMatchTheClosedForm) {
   EXPECT_NEAR(cases[2].v, 0.3765, 1e-4);
   for (const auto& c : cases) {
     VehicleState s;
-    ASSERT_TRUE(propagate(model, s, Vec3::Zero(), c.U, 60.0).ok());
+    ASSERT_TRUE(propagate(model, s, Vec3::Zero(), c.U, 60.0).has_value());
     EXPECT_NEAR(s.nu[0], c.u, 1e-8) << c.U.transpose();
     EXPECT_NEAR(s.nu[1], c.v, 1e-8) << c.U.transpose();
     // Only x, y, u, v move.

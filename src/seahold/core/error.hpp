@@ -5,7 +5,7 @@
 //    to exit code 2.
 //  - SEAHOLD_CHECK: a contract violation inside the library (a bug), std::logic_error.
 // Expected numerical outcomes (too few points, no valid decomposition) are not errors: they
-// come back as std::optional or a result struct with a reason.
+// come back as a core::Result<T> (core/result.hpp) with a reason.
 #include <stdexcept>
 #include <string>
 

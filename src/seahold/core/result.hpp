@@ -50,7 +50,7 @@ class [[nodiscard]] Result {
  public:
   Result(T value) : v_(std::in_place_index<0>, std::move(value)) {}  // NOLINT: implicit, like expected
   Result(Error error) : v_(std::in_place_index<1>, std::move(error)) {}  // NOLINT: implicit, like unexpected
-  static Result failed(Failure failure, std::string message) { return Error{failure, std::move(message)}; }
+  static Result failed(Failure failure, std::string_view message) { return Error{failure, std::string(message)}; }
 
   bool has_value() const { return v_.index() == 0; }
   explicit operator bool() const { return has_value(); }
@@ -86,7 +86,7 @@ class [[nodiscard]] Result<void> {
  public:
   Result() = default;
   Result(Error error) : error_(std::move(error)), ok_(false) {}  // NOLINT: implicit, like unexpected
-  static Result failed(Failure failure, std::string message) { return Error{failure, std::move(message)}; }
+  static Result failed(Failure failure, std::string_view message) { return Error{failure, std::string(message)}; }
 
   bool has_value() const { return ok_; }
   explicit operator bool() const { return ok_; }

@@ -65,7 +65,7 @@ Vec3 centredStart(const vehicle::VehicleModel& model, const rig::RigParams& para
   Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();
   const double h = 0.005;
   for (double t = 0.0; t < prog.duration_s - 1e-9; t += h) {
-    vehicle::propagate(model, s, Vec3::Zero(), prog.thrusters(t + 0.5 * h), h, h);
+    (void)vehicle::propagate(model, s, Vec3::Zero(), prog.thrusters(t + 0.5 * h), h, h);  // a dry run
     lo = lo.cwiseMin(s.eta.head<2>());
     hi = hi.cwiseMax(s.eta.head<2>());
   }

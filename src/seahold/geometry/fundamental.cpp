@@ -39,17 +39,17 @@ std::optional<std::string> EpipolarFitOptions::validate() const {
 }
 
 // (4.13)-(4.17)
-Result<FundamentalFit> fitFundamental8Point(std::span<const Vec2> p_d, std::span<const Vec2> p_c,
+core::Result<FundamentalFit> fitFundamental8Point(std::span<const Vec2> p_d, std::span<const Vec2> p_c,
                                             const EpipolarFitOptions& options) {
   SEAHOLD_CHECK(p_d.size() == p_c.size(), "fitFundamental8Point: point sets differ in size");
-  using R = Result<FundamentalFit>;
+  using R = core::Result<FundamentalFit>;
   const std::size_t n = p_d.size();
-  if (n < 8) return R::failed(GeometryFailure::TooFewPoints, "the 8-point algorithm needs at least 8 correspondences");
+  if (n < 8) return R::failed(core::Failure::TooFewPoints, "the 8-point algorithm needs at least 8 correspondences");
   if (!allFinite(p_d) || !allFinite(p_c))
-    return R::failed(GeometryFailure::NonFiniteInput, "a point co-ordinate is not finite");
+    return R::failed(core::Failure::NonFiniteInput, "a point co-ordinate is not finite");
   const auto Td = hartleyTransform(p_d);
   const auto Tc = hartleyTransform(p_c);
-  if (!Td || !Tc) return R::failed(GeometryFailure::DegenerateConfiguration, "all points coincide in one view");
+  if (!Td || !Tc) return R::failed(core::Failure::DegenerateConfiguration, "all points coincide in one view");
 
   Mat9 QtQ = Mat9::Zero();
   Vec9 q;
@@ -62,7 +62,7 @@ Result<FundamentalFit> fitFundamental8Point(std::span<const Vec2> p_d, std::span
   }
   const NullVector nv = smallestEigenvector(QtQ);
   if (!(nv.trace > 0.0) || std::sqrt(nv.lambda1 / nv.trace) < options.min_singular_ratio)
-    return R::failed(GeometryFailure::DegenerateConfiguration,
+    return R::failed(core::Failure::DegenerateConfiguration,
                      "the 8-point system has a null space of dimension > 1 (planar scene, pure rotation or repeated points)");
   const Vec9& f = nv.h;
   Mat3 Fhat;
@@ -75,7 +75,7 @@ Result<FundamentalFit> fitFundamental8Point(std::span<const Vec2> p_d, std::span
   Mat3 F = Tc->T().transpose() * Frank2 * Td->T();  // (4.17)
   const double norm = F.norm();
   if (!(norm > 0.0) || !std::isfinite(norm))
-    return R::failed(GeometryFailure::SingularMatrix, "the fundamental matrix vanished");
+    return R::failed(core::Failure::SingularMatrix, "the fundamental matrix vanished");
   F /= norm;
 
   FundamentalFit fit;
@@ -99,23 +99,23 @@ Mat3 projectToEssential(const Mat3& E) {
   return svd.matrixU() * d.asDiagonal() * svd.matrixV().transpose();
 }
 
-Result<Mat3> fitEssential8Point(std::span<const Vec2> m_d, std::span<const Vec2> m_c, const EpipolarFitOptions& options) {
+core::Result<Mat3> fitEssential8Point(std::span<const Vec2> m_d, std::span<const Vec2> m_c, const EpipolarFitOptions& options) {
   const auto fit = fitFundamental8Point(m_d, m_c, options);
-  if (!fit) return Result<Mat3>::failed(fit.failure(), fit.message());
+  if (!fit) return core::Result<Mat3>::failed(fit.failure(), fit.message());
   return projectToEssential(fit->F);
 }
 
 // (4.23)-(4.29)
-Result<EssentialMotion> motionFromEssential(const Mat3& E, std::span<const Vec2> m_d, std::span<const Vec2> m_c) {
+core::Result<EssentialMotion> motionFromEssential(const Mat3& E, std::span<const Vec2> m_d, std::span<const Vec2> m_c) {
   SEAHOLD_CHECK(m_d.size() == m_c.size(), "motionFromEssential: point sets differ in size");
-  using R = Result<EssentialMotion>;
-  if (!E.allFinite()) return R::failed(GeometryFailure::NonFiniteInput, "the essential matrix has a non-finite entry");
-  if (m_d.empty()) return R::failed(GeometryFailure::TooFewPoints, "choosing among the four motions needs points");
+  using R = core::Result<EssentialMotion>;
+  if (!E.allFinite()) return R::failed(core::Failure::NonFiniteInput, "the essential matrix has a non-finite entry");
+  if (m_d.empty()) return R::failed(core::Failure::TooFewPoints, "choosing among the four motions needs points");
   if (!allFinite(m_d) || !allFinite(m_c))
-    return R::failed(GeometryFailure::NonFiniteInput, "a point co-ordinate is not finite");
+    return R::failed(core::Failure::NonFiniteInput, "a point co-ordinate is not finite");
   const Eigen::JacobiSVD<Mat3> svd(E, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Vec3 sigma = svd.singularValues();
-  if (!(sigma(1) > 1e-9 * sigma(0))) return R::failed(GeometryFailure::SingularMatrix, "the essential matrix has rank < 2");
+  if (!(sigma(1) > 1e-9 * sigma(0))) return R::failed(core::Failure::SingularMatrix, "the essential matrix has rank < 2");
   Mat3 U = svd.matrixU(), V = svd.matrixV();
   if (U.determinant() < 0.0) U = -U;  // E is defined up to sign
   if (V.determinant() < 0.0) V = -V;
@@ -149,7 +149,7 @@ Result<EssentialMotion> motionFromEssential(const Mat3& E, std::span<const Vec2>
       }
     }
   }
-  if (best.num_in_front <= 0) return R::failed(GeometryFailure::NoValidSolution, "no motion puts a point in front of both cameras");
+  if (best.num_in_front <= 0) return R::failed(core::Failure::NoValidSolution, "no motion puts a point in front of both cameras");
   return best;
 }
 

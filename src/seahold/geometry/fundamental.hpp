@@ -15,7 +15,7 @@
 #include <string>
 
 #include "seahold/core/types.hpp"
-#include "seahold/geometry/result.hpp"
+#include "seahold/core/result.hpp"
 
 namespace seahold::geometry {
 
@@ -35,7 +35,7 @@ struct FundamentalFit {
 /// null vector of Q (4.14), rank 2 enforced by zeroing the smallest singular value (4.16),
 /// denormalised F = T_c^T F' T_d (4.17). n >= 8 correspondences p_d[i] <-> p_c[i] (any unit:
 /// pixels or normalised). Precondition: equal sizes. Allocation-free.
-Result<FundamentalFit> fitFundamental8Point(std::span<const Vec2> p_d, std::span<const Vec2> p_c,
+core::Result<FundamentalFit> fitFundamental8Point(std::span<const Vec2> p_d, std::span<const Vec2> p_c,
                                             const EpipolarFitOptions& options = {});
 
 /// E = A^T F A (4.21) for one camera with calibration matrix A, scaled to unit Frobenius norm.
@@ -46,7 +46,7 @@ Mat3 projectToEssential(const Mat3& E);
 
 /// E directly from normalised co-ordinates: the 8-point algorithm on m_d, m_c, then
 /// projectToEssential.
-Result<Mat3> fitEssential8Point(std::span<const Vec2> m_d, std::span<const Vec2> m_c,
+core::Result<Mat3> fitEssential8Point(std::span<const Vec2> m_d, std::span<const Vec2> m_c,
                                 const EpipolarFitOptions& options = {});
 
 struct EssentialMotion {
@@ -60,6 +60,6 @@ struct EssentialMotion {
 /// ctd ~ +-U_3 (U's third column). Each point is triangulated (least squares of
 /// Z_c m~_c = Z_d cRd m~_d + ctd) and the solution with the most points at positive depth in both
 /// views is returned. Fails on non-finite E, E of rank < 2, no points or no point in front.
-Result<EssentialMotion> motionFromEssential(const Mat3& E, std::span<const Vec2> m_d, std::span<const Vec2> m_c);
+core::Result<EssentialMotion> motionFromEssential(const Mat3& E, std::span<const Vec2> m_d, std::span<const Vec2> m_c);
 
 }  // namespace seahold::geometry

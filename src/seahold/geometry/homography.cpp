@@ -76,18 +76,18 @@ Mat3 normaliseHomography(const Mat3& H, std::span<const Vec2> m_d) {
 }
 
 // (4.31)-(4.32), normalised as in (4.15)-(4.17).
-Result<HomographyFit> fitHomographyDlt(std::span<const Vec2> m_d, std::span<const Vec2> m_c,
+core::Result<HomographyFit> fitHomographyDlt(std::span<const Vec2> m_d, std::span<const Vec2> m_c,
                                        const HomographyFitOptions& options) {
   SEAHOLD_CHECK(m_d.size() == m_c.size(), "fitHomographyDlt: point sets differ in size");
-  using R = Result<HomographyFit>;
+  using R = core::Result<HomographyFit>;
   const std::size_t n = m_d.size();
-  if (n < 4) return R::failed(GeometryFailure::TooFewPoints, "a homography needs at least 4 correspondences");
+  if (n < 4) return R::failed(core::Failure::TooFewPoints, "a homography needs at least 4 correspondences");
   if (!allFinite(m_d) || !allFinite(m_c))
-    return R::failed(GeometryFailure::NonFiniteInput, "a point co-ordinate is not finite");
+    return R::failed(core::Failure::NonFiniteInput, "a point co-ordinate is not finite");
 
   const auto Td = hartleyTransform(m_d);
   const auto Tc = hartleyTransform(m_c);
-  if (!Td || !Tc) return R::failed(GeometryFailure::DegenerateConfiguration, "all points coincide in one view");
+  if (!Td || !Tc) return R::failed(core::Failure::DegenerateConfiguration, "all points coincide in one view");
 
   // Q^T Q accumulated row by row: fixed size, no allocation (see null_vector.hpp).
   Mat9 QtQ = Mat9::Zero();
@@ -103,7 +103,7 @@ Result<HomographyFit> fitHomographyDlt(std::span<const Vec2> m_d, std::span<cons
   }
   const NullVector nv = smallestEigenvector(QtQ);
   if (!(nv.trace > 0.0) || std::sqrt(nv.lambda1 / nv.trace) < options.min_singular_ratio)
-    return R::failed(GeometryFailure::DegenerateConfiguration,
+    return R::failed(core::Failure::DegenerateConfiguration,
                      "the DLT system has a null space of dimension > 1 (collinear or repeated points)");
   const Vec9& h = nv.h;
   Mat3 Hn;
@@ -112,7 +112,7 @@ Result<HomographyFit> fitHomographyDlt(std::span<const Vec2> m_d, std::span<cons
 
   const Vec3 sigma = singularValues(H);
   if (!(sigma(2) > options.min_condition * sigma(0)) || !(sigma(1) > 0.0) || !H.allFinite())
-    return R::failed(GeometryFailure::SingularMatrix, "the fitted homography is singular");
+    return R::failed(core::Failure::SingularMatrix, "the fitted homography is singular");
 
   HomographyFit fit;
   fit.H = normaliseWithSigma2(H, sigma(1), m_d);

@@ -20,7 +20,7 @@
 #include <string>
 
 #include "seahold/core/types.hpp"
-#include "seahold/geometry/result.hpp"
+#include "seahold/core/result.hpp"
 
 namespace seahold::geometry {
 
@@ -45,7 +45,7 @@ struct HomographyFit {
 /// Fails (never NaN) with TooFewPoints (n < 4), NonFiniteInput, DegenerateConfiguration (the
 /// system has a null space of dimension > 1: collinear or coincident points) or SingularMatrix.
 /// Precondition: m_d.size() == m_c.size(). Allocation-free.
-Result<HomographyFit> fitHomographyDlt(std::span<const Vec2> m_d, std::span<const Vec2> m_c,
+core::Result<HomographyFit> fitHomographyDlt(std::span<const Vec2> m_d, std::span<const Vec2> m_c,
                                        const HomographyFitOptions& options = {});
 
 /// A11 scaling: H / sigma_2(H), with the sign that gives positive depths, (H m~_d)_3 > 0 for

@@ -51,17 +51,17 @@ std::optional<std::string> RobustHomographyOptions::validate() const {
   return dlt.validate();
 }
 
-Result<RobustHomographyFit> fitHomographyRobust(std::span<const Vec2> m_d, std::span<const Vec2> m_c, Rng& rng,
+core::Result<RobustHomographyFit> fitHomographyRobust(std::span<const Vec2> m_d, std::span<const Vec2> m_c, Rng& rng,
                                                 const RobustHomographyOptions& options) {
   SEAHOLD_CHECK(m_d.size() == m_c.size(), "fitHomographyRobust: point sets differ in size");
   const auto invalid = options.validate();
   SEAHOLD_CHECK(!invalid, invalid.value_or(""));
-  using R = Result<RobustHomographyFit>;
+  using R = core::Result<RobustHomographyFit>;
   const int n = static_cast<int>(m_d.size());
-  if (n < 4) return R::failed(GeometryFailure::TooFewPoints, "a homography needs at least 4 correspondences");
+  if (n < 4) return R::failed(core::Failure::TooFewPoints, "a homography needs at least 4 correspondences");
   for (int i = 0; i < n; ++i)
     if (!m_d[static_cast<std::size_t>(i)].allFinite() || !m_c[static_cast<std::size_t>(i)].allFinite())
-      return R::failed(GeometryFailure::NonFiniteInput, "a point co-ordinate is not finite");
+      return R::failed(core::Failure::NonFiniteInput, "a point co-ordinate is not finite");
 
   const double threshold2 = options.inlier_threshold * options.inlier_threshold;
   std::vector<double> residual2(static_cast<std::size_t>(n));
@@ -109,7 +109,7 @@ Result<RobustHomographyFit> fitHomographyRobust(std::span<const Vec2> m_d, std::
       }
     }
   }
-  if (!found) return R::failed(GeometryFailure::DegenerateConfiguration, "no 4-point sample gave a homography");
+  if (!found) return R::failed(core::Failure::DegenerateConfiguration, "no 4-point sample gave a homography");
 
   double inlier2 = threshold2;
   if (options.method == RobustMethod::LMedS) {
@@ -146,7 +146,7 @@ Result<RobustHomographyFit> fitHomographyRobust(std::span<const Vec2> m_d, std::
     if (same) break;
   }
   if (out.num_inliers < options.min_inliers)
-    return R::failed(GeometryFailure::TooFewInliers, "fewer inliers than min_inliers");
+    return R::failed(core::Failure::TooFewInliers, "fewer inliers than min_inliers");
 
   double sum = 0.0;
   for (int i = 0; i < n; ++i)

@@ -23,7 +23,7 @@
 #include "seahold/core/random.hpp"
 #include "seahold/core/types.hpp"
 #include "seahold/geometry/homography.hpp"
-#include "seahold/geometry/result.hpp"
+#include "seahold/core/result.hpp"
 
 namespace seahold::geometry {
 
@@ -51,7 +51,7 @@ struct RobustHomographyFit {
 /// Robust fit of H (see above). Fails with TooFewPoints (n < 4), NonFiniteInput,
 /// DegenerateConfiguration (no sample gave a homography) or TooFewInliers.
 /// Precondition: m_d.size() == m_c.size(), options valid.
-Result<RobustHomographyFit> fitHomographyRobust(std::span<const Vec2> m_d, std::span<const Vec2> m_c, Rng& rng,
+core::Result<RobustHomographyFit> fitHomographyRobust(std::span<const Vec2> m_d, std::span<const Vec2> m_c, Rng& rng,
                                                 const RobustHomographyOptions& options = {});
 
 }  // namespace seahold::geometry

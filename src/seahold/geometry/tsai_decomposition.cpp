@@ -16,21 +16,17 @@ std::optional<std::string> TsaiOptions::validate() const {
   return std::nullopt;
 }
 
-TsaiResult decomposeHomographyTsai(const Mat3& H, const TsaiOptions& options) {
-  TsaiResult out;
+core::Result<TsaiDecomposition> decomposeHomographyTsai(const Mat3& H, const TsaiOptions& options) {
+  TsaiDecomposition out;
   if (!H.allFinite()) {
-    out.failure = GeometryFailure::NonFiniteInput;
-    out.message = "the homography has a non-finite entry";
-    return out;
+    return core::fail(core::Failure::NonFiniteInput, "the homography has a non-finite entry");
   }
   // Square input: no QR preconditioning needed.
   const Eigen::JacobiSVD<Mat3, Eigen::NoQRPreconditioner> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
   out.sigma = svd.singularValues();
   const double sigma1 = out.sigma(0), sigma2 = out.sigma(1), sigma3 = out.sigma(2);
   if (!(sigma1 > 0.0) || !(sigma3 > options.min_condition * sigma1)) {
-    out.failure = GeometryFailure::SingularMatrix;
-    out.message = "the homography is singular";
-    return out;
+    return core::fail(core::Failure::SingularMatrix, "the homography is singular");
   }
   const Mat3& U = svd.matrixU();
   const Mat3& V = svd.matrixV();
@@ -54,9 +50,8 @@ TsaiResult decomposeHomographyTsai(const Mat3& H, const TsaiOptions& options) {
     out.multiplicity = 3;
     out.normal_observable = false;
     if (s < 0.0) {
-      out.failure = GeometryFailure::NoValidSolution;
-      out.message = "equal singular values with det H < 0: a reflection, not a rotation";
-      return out;
+      return core::fail(core::Failure::NoValidSolution,
+                        "equal singular values with det H < 0: a reflection, not a rotation");
     }
     PlanarMotion& m = out.storage[0];
     m.cRd = U * V.transpose();
@@ -100,7 +95,7 @@ TsaiResult decomposeHomographyTsai(const Mat3& H, const TsaiOptions& options) {
   return out;
 }
 
-std::optional<PlanarMotion> selectMotion(const TsaiResult& result, std::span<const Vec2> m_d, const Vec3& prior_n_d) {
+std::optional<PlanarMotion> selectMotion(const TsaiDecomposition& result, std::span<const Vec2> m_d, const Vec3& prior_n_d) {
   const double prior_norm = prior_n_d.norm();
   SEAHOLD_CHECK(prior_norm > 0.0 && std::isfinite(prior_norm), "selectMotion: the prior normal must be non-zero");
   if (result.count == 0) return std::nullopt;

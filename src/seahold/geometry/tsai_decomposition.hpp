@@ -48,7 +48,7 @@
 #include <string_view>
 
 #include "seahold/core/types.hpp"
-#include "seahold/geometry/result.hpp"
+#include "seahold/core/result.hpp"
 
 namespace seahold::geometry {
 
@@ -68,23 +68,21 @@ struct TsaiOptions {
   std::optional<std::string> validate() const;
 };
 
-struct TsaiResult {
-  int multiplicity = 0;                  ///< 1, 2 or 3 (0 on failure)
+struct TsaiDecomposition {
+  int multiplicity = 0;                  ///< 1, 2 or 3
   Vec3 sigma = Vec3::Zero();             ///< singular values of H as given, descending
   bool normal_observable = true;         ///< false in case 3
   std::array<PlanarMotion, 4> storage{}; ///< candidates [0, count)
   int count = 0;
-  GeometryFailure failure = GeometryFailure::None;
-  std::string_view message;
 
-  bool ok() const { return failure == GeometryFailure::None; }
   std::span<const PlanarMotion> candidates() const { return {storage.data(), static_cast<std::size_t>(count)}; }
 };
 
-/// All (cRd, ctd/d, n_d) that explain H (see above). On non-finite or singular H the result
-/// has no candidates and a failure. A negative-determinant H (s = -1) is decomposed too; its
-/// candidates put the plane behind one camera and selectMotion rejects them. Allocation-free.
-TsaiResult decomposeHomographyTsai(const Mat3& H, const TsaiOptions& options = {});
+/// All (cRd, ctd/d, n_d) that explain H (see above). Fails with NonFiniteInput, SingularMatrix
+/// or (equal singular values with det H < 0) NoValidSolution. A negative-determinant H (s = -1)
+/// with distinct singular values is decomposed too; its candidates put the plane behind one
+/// camera and selectMotion rejects them. Allocation-free on success.
+core::Result<TsaiDecomposition> decomposeHomographyTsai(const Mat3& H, const TsaiOptions& options = {});
 
 /// Choice among the candidates (A11): keep those that put every point m_d in front of both
 /// cameras, n_d^T m~_d > 0 and n_c^T m~_c > 0 with n_c = cRd n_d and m~_c ~ H m~_d, H the
@@ -92,6 +90,6 @@ TsaiResult decomposeHomographyTsai(const Mat3& H, const TsaiOptions& options = {
 /// are positive); then the one whose normal is closest to prior_n_d (the previous estimate, n*
 /// at the start). In case 3 the motion is returned with t = 0 and n_d = the normalised prior.
 /// nullopt when no candidate passes. Precondition: prior_n_d is non-zero.
-std::optional<PlanarMotion> selectMotion(const TsaiResult& result, std::span<const Vec2> m_d, const Vec3& prior_n_d);
+std::optional<PlanarMotion> selectMotion(const TsaiDecomposition& result, std::span<const Vec2> m_d, const Vec3& prior_n_d);
 
 }  // namespace seahold::geometry

@@ -56,9 +56,9 @@ StepResult RigEmulation::period(const Vec4& U, const Vec3& Vc_W, double T_vs_s) 
     const Vec2 x_k = state_.eta.head<2>();
     const Vec2 e_k = x_k - robotPosition();                            // 1
     const auto pr = vehicle::propagate(vehicle_, state_, Vc_W, U, h, h);  // 2
-    if (!pr.ok()) {
+    if (!pr) {
       r.status = EmulationStatus::model_failed;
-      r.model_status = pr.status;
+      r.model_failure = pr.failure();
       r.message = "the vehicle model's integration failed during the rig emulation";
       return r;
     }

@@ -17,6 +17,7 @@
 // with 0.1 s. The model position x_W = eta(0..1) is that of W; the robot's is
 // X_p - start_R.x + eta_0.x (W's axes are parallel to the rig's).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ namespace seahold::rig {
 enum class EmulationStatus {
   ok,
   limit_reached,  ///< an axis sits on an end limit: the run left the rig's strokes
-  model_failed,   ///< the vehicle model's integration failed (see model_status)
+  model_failed,   ///< the vehicle model's integration failed (see model_failure)
 };
 
 /// One inner step, recorded when RigEmulation::recordInnerSteps(true).
@@ -47,7 +48,7 @@ struct InnerSample {
 struct StepResult {
   EmulationStatus status = EmulationStatus::ok;
   std::string message;        ///< a sentence when status != ok
-  vehicle::PropagateStatus model_status = vehicle::PropagateStatus::ok;
+  std::optional<core::Failure> model_failure;  ///< why the model integration failed (model_failed)
   double T_vs_s = 0.0;        ///< length of this period (rig time)
   double model_time_s = 0.0;  ///< model time integrated in this period (< T_vs in fixed mode)
   int inner_steps = 0;

@@ -1,3 +1,3 @@
 seahold_module(servo
-  SOURCES result.cpp interaction_matrix.cpp task_function.cpp pid.cpp control_law.cpp
+  SOURCES interaction_matrix.cpp task_function.cpp pid.cpp control_law.cpp
   DEPS seahold::core)

@@ -69,34 +69,34 @@ ReducedTwoHalfDController::ReducedTwoHalfDController(ReducedLawOptions options)
   checkValid(options_);
 }
 
-Result<ReducedCommand> ReducedTwoHalfDController::update(const TwoHalfDTask& task) {
+core::Result<ReducedCommand> ReducedTwoHalfDController::update(const TwoHalfDTask& task) {
   ReducedCommand cmd;
   cmd.L_r = reducedInteraction(task.L);
   const std::optional<Mat46> pinv = reducedPseudoInverse(cmd.L_r, options_.rcond);
-  if (!pinv) return Result<ReducedCommand>::failure(Failure::singular_interaction, "L_r has rank below 4");
+  if (!pinv) return core::fail(core::Failure::SingularInteraction, "L_r has rank below 4");
   cmd.pid = pid_.update(task.e);
   cmd.nu_r = reducedLaw(*pinv, cmd.pid.term, options_.lambda);
-  return Result<ReducedCommand>::success(cmd);
+  return cmd;
 }
 
 // ---------------------------------------------------------------------------------------------
 
-Result<SixDofCommand> proportionalLaw(const TwoHalfDTask& task, const Vec6& K, double lambda) {
+core::Result<SixDofCommand> proportionalLaw(const TwoHalfDTask& task, const Vec6& K, double lambda) {
   const Eigen::FullPivLU<Mat6> lu(task.L);
-  if (!lu.isInvertible()) return Result<SixDofCommand>::failure(Failure::singular_interaction, "L is not invertible");
+  if (!lu.isInvertible()) return core::fail(core::Failure::SingularInteraction, "L is not invertible");
   SixDofCommand cmd;
   cmd.nu = -lambda * lu.solve(K.cwiseProduct(task.e));  // (6.19), W = I
   cmd.pq = cmd.nu.segment<2>(3);
   cmd.nu_r = reductionMatrix().transpose() * cmd.nu;
-  return Result<SixDofCommand>::success(cmd);
+  return cmd;
 }
 
 // ---------------------------------------------------------------------------------------------
 
-Result<CentresOfGravity> centresOfGravity(std::span<const Vec2> s, std::span<const Vec2> s_star, int min_points) {
+core::Result<CentresOfGravity> centresOfGravity(std::span<const Vec2> s, std::span<const Vec2> s_star, int min_points) {
   SEAHOLD_CHECK(s.size() == s_star.size(), "current and desired feature sets must match one to one");
   if (static_cast<int>(s.size()) < min_points || s.empty()) {
-    return Result<CentresOfGravity>::failure(Failure::too_few_points,
+    return core::fail(core::Failure::TooFewPoints,
                                              std::to_string(s.size()) + " features, need " + std::to_string(min_points));
   }
   CentresOfGravity g;
@@ -107,7 +107,7 @@ Result<CentresOfGravity> centresOfGravity(std::span<const Vec2> s, std::span<con
   g.count = static_cast<int>(s.size());
   g.s_g /= g.count;
   g.s_g_star /= g.count;
-  return Result<CentresOfGravity>::success(g);
+  return g;
 }
 
 std::optional<std::string> CogLawOptions::validate() const {
@@ -121,9 +121,9 @@ CogController::CogController(CogLawOptions options) : options_(std::move(options
   checkValid(options_);
 }
 
-Result<CogCommand> CogController::update(const Vec2& s_g, const Vec2& s_g_star, double det_H) {
+core::Result<CogCommand> CogController::update(const Vec2& s_g, const Vec2& s_g_star, double det_H) {
   if (!(det_H > 0.0) || !std::isfinite(det_H)) {
-    return Result<CogCommand>::failure(Failure::point_behind_camera, "det H is not positive");
+    return core::fail(core::Failure::PointBehindCamera, "det H is not positive");
   }
   CogCommand cmd;
   cmd.Z_g = options_.Z_g_star * det_H;  // (7.7)
@@ -131,13 +131,13 @@ Result<CogCommand> CogController::update(const Vec2& s_g, const Vec2& s_g_star, 
   // -lambda L^+ with L = -I / Z_g (7.5) is +lambda Z_g (A10); the printed (7.6) has -Z_g.
   const double sign = options_.printed_sign ? -1.0 : 1.0;
   cmd.beta_gamma = sign * options_.lambda * cmd.Z_g * cmd.pid.term;  // (7.6)
-  return Result<CogCommand>::success(cmd);
+  return cmd;
 }
 
-Result<CogCommand> CogController::update(std::span<const Vec2> s, std::span<const Vec2> s_star, double det_H) {
-  const Result<CentresOfGravity> g = centresOfGravity(s, s_star, options_.min_points);
-  if (!g.ok()) return Result<CogCommand>::failure(g.reason, g.message);
-  return update(g.value->s_g, g.value->s_g_star, det_H);
+core::Result<CogCommand> CogController::update(std::span<const Vec2> s, std::span<const Vec2> s_star, double det_H) {
+  const core::Result<CentresOfGravity> g = centresOfGravity(s, s_star, options_.min_points);
+  if (!g) return g.error();
+  return update(g->s_g, g->s_g_star, det_H);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -161,17 +161,16 @@ std::optional<std::string> ImageBasedOptions::validate() const {
   return std::nullopt;
 }
 
-Result<ImageBasedCommand> imageBasedLaw(std::span<const Vec2> s, std::span<const Vec2> s_star,
+core::Result<ImageBasedCommand> imageBasedLaw(std::span<const Vec2> s, std::span<const Vec2> s_star,
                                         std::span<const double> Z, const ImageBasedOptions& options) {
   checkValid(options);
   SEAHOLD_CHECK(s.size() == s_star.size() && s.size() == Z.size(), "one desired point and one depth per point");
-  using R = Result<ImageBasedCommand>;
   if (static_cast<int>(s.size()) < options.min_points) {
-    return R::failure(Failure::too_few_points,
+    return core::fail(core::Failure::TooFewPoints,
                       std::to_string(s.size()) + " points, need " + std::to_string(options.min_points));
   }
   for (double z : Z) {
-    if (!(z > 0.0) || !std::isfinite(z)) return R::failure(Failure::point_behind_camera, "a point has no positive depth");
+    if (!(z > 0.0) || !std::isfinite(z)) return core::fail(core::Failure::PointBehindCamera, "a point has no positive depth");
   }
   ImageBasedCommand cmd;
   cmd.L = stackedPointInteraction(s, Z);
@@ -180,10 +179,10 @@ Result<ImageBasedCommand> imageBasedLaw(std::span<const Vec2> s, std::span<const
   const Eigen::JacobiSVD<MatX6> svd(cmd.L, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Vec6 sigma = svd.singularValues();
   if (!(sigma[0] > 0.0) || sigma[5] < options.rcond * sigma[0]) {
-    return R::failure(Failure::singular_interaction, "stacked L has rank below 6");
+    return core::fail(core::Failure::SingularInteraction, "stacked L has rank below 6");
   }
   cmd.T_c = -options.lambda * svd.solve(cmd.e);  // (1.9), (7.4): L^+ e by least squares
-  return R::success(cmd);
+  return cmd;
 }
 
 }  // namespace seahold::servo

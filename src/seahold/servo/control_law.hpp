@@ -23,7 +23,7 @@
 #include "seahold/core/types.hpp"
 #include "seahold/servo/interaction_matrix.hpp"
 #include "seahold/servo/pid.hpp"
-#include "seahold/servo/result.hpp"
+#include "seahold/core/result.hpp"
 #include "seahold/servo/task_function.hpp"
 
 namespace seahold::servo {
@@ -63,7 +63,7 @@ struct ReducedCommand {
 class ReducedTwoHalfDController {
  public:
   explicit ReducedTwoHalfDController(ReducedLawOptions options = {});
-  Result<ReducedCommand> update(const TwoHalfDTask& task);
+  core::Result<ReducedCommand> update(const TwoHalfDTask& task);
   void reset() { pid_.reset(); }
   const ReducedLawOptions& options() const { return options_; }
 
@@ -85,7 +85,7 @@ struct SixDofCommand {
 /// For the thesis task L^-1 = [L_v^-1, -L_v^-1 L_vw L_w^-1; 0, L_w^-1] and L_w^-1 Omega l = Omega l
 /// (6.21), so the rotational part is -lambda K_w Omega l. Fails with singular_interaction when L
 /// is not invertible (always so for the tilt-compensated task, whose roll and pitch rows are zero).
-Result<SixDofCommand> proportionalLaw(const TwoHalfDTask& task, const Vec6& K = Vec6::Ones(), double lambda = 1.0);
+core::Result<SixDofCommand> proportionalLaw(const TwoHalfDTask& task, const Vec6& K = Vec6::Ones(), double lambda = 1.0);
 
 // ---------------------------------------------------------------------------------------------
 // (c) Chapter 7 centre-of-gravity scheme (7.5-7.7).
@@ -99,7 +99,7 @@ struct CentresOfGravity {
 /// Centres of gravity of matched feature sets: s[i] and s_star[i] are the same feature; lost
 /// features must already be removed from both (R5.4). Fails with too_few_points below
 /// min_points (4 in the thesis). Precondition: s.size() == s_star.size().
-Result<CentresOfGravity> centresOfGravity(std::span<const Vec2> s, std::span<const Vec2> s_star, int min_points = 4);
+core::Result<CentresOfGravity> centresOfGravity(std::span<const Vec2> s, std::span<const Vec2> s_star, int min_points = 4);
 
 struct CogLawOptions {
   PidOptions<2> pid = thesisCogGains();
@@ -122,9 +122,9 @@ class CogController {
  public:
   explicit CogController(CogLawOptions options = {});
   /// Fails with point_behind_camera when det H <= 0.
-  Result<CogCommand> update(const Vec2& s_g, const Vec2& s_g_star, double det_H);
+  core::Result<CogCommand> update(const Vec2& s_g, const Vec2& s_g_star, double det_H);
   /// From matched feature sets; fails with too_few_points below min_points (PID untouched).
-  Result<CogCommand> update(std::span<const Vec2> s, std::span<const Vec2> s_star, double det_H);
+  core::Result<CogCommand> update(std::span<const Vec2> s, std::span<const Vec2> s_star, double det_H);
   void reset() { pid_.reset(); }
 
  private:
@@ -173,7 +173,7 @@ struct ImageBasedCommand {
 /// T_c = -lambda L^+ e with e = s - s* and L the stacked (7.3) at depths Z (1.9, 7.4). Fails with
 /// too_few_points below min_points, point_behind_camera for a depth <= 0, and
 /// singular_interaction when L has rank below 6. Precondition: equal sizes.
-Result<ImageBasedCommand> imageBasedLaw(std::span<const Vec2> s, std::span<const Vec2> s_star,
+core::Result<ImageBasedCommand> imageBasedLaw(std::span<const Vec2> s, std::span<const Vec2> s_star,
                                         std::span<const double> Z, const ImageBasedOptions& options = {});
 
 }  // namespace seahold::servo

@@ -15,13 +15,13 @@ Vec3 homogeneous(const Vec2& m) { return {m.x(), m.y(), 1.0}; }
 // cos(pitch) below this leaves yaw and its rate undefined (gimbal lock of ZYX angles).
 constexpr double kMinCosPitch = 1e-6;
 
-Result<TwoHalfDTask> thesisTask(const TwoHalfDMeasurement& meas, const TaskOptions& options) {
+core::Result<TwoHalfDTask> thesisTask(const TwoHalfDMeasurement& meas, const TaskOptions& options) {
   const Vec3 n_c = meas.cRd * meas.n_d;
   const std::optional<double> Z =
       options.depth == DepthSource::rho ? depthFromRho(meas.det_H, n_c, meas.m, options.d_star)
                                         : depthFromRatio(meas.Z_ratio, meas.n_d, meas.m_star, options.d_star);
-  if (!Z) return Result<TwoHalfDTask>::failure(Failure::point_behind_camera, "controlled point has no positive depth");
-  if (!(meas.Z_ratio > 0.0)) return Result<TwoHalfDTask>::failure(Failure::point_behind_camera, "Z/Z* is not positive");
+  if (!Z) return core::fail(core::Failure::PointBehindCamera, "controlled point has no positive depth");
+  if (!(meas.Z_ratio > 0.0)) return core::fail(core::Failure::PointBehindCamera, "Z/Z* is not positive");
   TwoHalfDTask task;
   task.variant = TaskVariant::thesis;
   const Vec3 thetaU = thetaUFromRotation(meas.cRd.transpose());
@@ -29,34 +29,34 @@ Result<TwoHalfDTask> thesisTask(const TwoHalfDMeasurement& meas, const TaskOptio
   task.L = twoHalfDInteraction(meas.m, *Z, thetaU);
   task.m = meas.m;
   task.Z = *Z;
-  return Result<TwoHalfDTask>::success(task);
+  return task;
 }
 
-Result<TwoHalfDTask> tiltCompensatedTask(const TwoHalfDMeasurement& meas, const TaskOptions& options) {
-  if (!(meas.det_H > 0.0)) return Result<TwoHalfDTask>::failure(Failure::point_behind_camera, "det H is not positive");
+core::Result<TwoHalfDTask> tiltCompensatedTask(const TwoHalfDMeasurement& meas, const TaskOptions& options) {
+  if (!(meas.det_H > 0.0)) return core::fail(core::Failure::PointBehindCamera, "det H is not positive");
   const Mat3 dRc = meas.cRd.transpose();
   const Vec3 rpy = rpyFromRotation(dRc);
   const double phi = rpy[0], theta = rpy[1], psi = rpy[2];
   if (std::abs(std::cos(theta)) < kMinCosPitch) {
-    return Result<TwoHalfDTask>::failure(Failure::degenerate_attitude, "pitch at +-90 deg: yaw undefined");
+    return core::fail(core::Failure::DegenerateAttitude, "pitch at +-90 deg: yaw undefined");
   }
   const Mat3 vRc = Eigen::AngleAxisd(theta, Vec3::UnitY()).toRotationMatrix() *
                    Eigen::AngleAxisd(phi, Vec3::UnitX()).toRotationMatrix();
   const Vec3 ray_v = vRc * homogeneous(meas.m);  // X_v / Z
   const Vec3 n_c = meas.cRd * meas.n_d;
   const Vec3 n_v = vRc * n_c;
-  if (!(ray_v.z() > 0.0)) return Result<TwoHalfDTask>::failure(Failure::point_behind_camera, "point behind the level camera");
+  if (!(ray_v.z() > 0.0)) return core::fail(core::Failure::PointBehindCamera, "point behind the level camera");
   const Vec2 m_v = ray_v.head<2>() / ray_v.z();
   const double d_c = options.d_star * meas.det_H;
   const double nm = n_v.dot(homogeneous(m_v));
-  if (!(nm > 0.0)) return Result<TwoHalfDTask>::failure(Failure::point_behind_camera, "point not on the plane in front");
+  if (!(nm > 0.0)) return core::fail(core::Failure::PointBehindCamera, "point not on the plane in front");
   TwoHalfDTask task;
   task.variant = TaskVariant::tilt_compensated;
   task.e << m_v - meas.m_star, std::log(meas.det_H), 0.0, 0.0, psi;
   task.m = m_v;
   task.Z = d_c / nm;
   task.L = tiltCompensatedInteraction(m_v, task.Z, vRc, n_c, d_c, phi, theta);
-  return Result<TwoHalfDTask>::success(task);
+  return task;
 }
 
 }  // namespace
@@ -78,7 +78,7 @@ std::optional<double> depthFromRatio(double Z_ratio, const Vec3& n_d, const Vec2
   return Z_ratio * d_star / nm;
 }
 
-Result<TwoHalfDTask> twoHalfDTask(const TwoHalfDMeasurement& meas, const TaskOptions& options) {
+core::Result<TwoHalfDTask> twoHalfDTask(const TwoHalfDMeasurement& meas, const TaskOptions& options) {
   const auto invalid = options.validate();
   SEAHOLD_CHECK(!invalid, invalid.value_or(""));
   SEAHOLD_CHECK(isRotation(meas.cRd, 1e-6), "cRd must be a rotation");

@@ -41,7 +41,7 @@
 #include <string>
 
 #include "seahold/core/types.hpp"
-#include "seahold/servo/result.hpp"
+#include "seahold/core/result.hpp"
 
 namespace seahold::servo {
 
@@ -90,6 +90,6 @@ std::optional<double> depthFromRatio(double Z_ratio, const Vec3& n_d, const Vec2
 /// rotation, n_d has unit norm, options valid. Fails with point_behind_camera for a
 /// non-positive det H, Z/Z* or depth, and with degenerate_attitude for a pitch at +-90 deg
 /// (tilt-compensated only).
-Result<TwoHalfDTask> twoHalfDTask(const TwoHalfDMeasurement& meas, const TaskOptions& options = {});
+core::Result<TwoHalfDTask> twoHalfDTask(const TwoHalfDMeasurement& meas, const TaskOptions& options = {});
 
 }  // namespace seahold::servo

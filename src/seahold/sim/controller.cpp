@@ -41,8 +41,9 @@ Controller::Controller(const io::Scenario& sc)
       ground_truth_({.pid = planarPid(sc.control)}),
       dstar_(sc.control.dstar) {}
 
-ControlOutput Controller::update(const Correspondences& obs, const PlaneEstimate* est, const Vec2& position_error_W,
-                                 const Vec2& velocity_W, double dstar_factor) {
+core::Result<ControlOutput> Controller::update(const Correspondences& obs, const PlaneEstimate* est,
+                                              const Vec2& position_error_W, const Vec2& velocity_W,
+                                              double dstar_factor) {
   ControlOutput out;
   if (scheme_ == io::Scheme::GroundTruthPid) {  // (7.1), restoring sign (A10)
     const Vec2 bg = ground_truth_.update(position_error_W, velocity_W);
@@ -50,10 +51,7 @@ ControlOutput Controller::update(const Correspondences& obs, const PlaneEstimate
     out.e.head<2>() = position_error_W;
     return out;
   }
-  if (!est) {
-    out.failure = "no plane estimate";
-    return out;
-  }
+  if (!est) return core::fail(core::Failure::NoValidSolution, "no plane estimate");
   s_.clear();
   s_star_.clear();
   for (std::size_t i = 0; i < obs.size(); ++i)
@@ -62,26 +60,20 @@ ControlOutput Controller::update(const Correspondences& obs, const PlaneEstimate
   switch (scheme_) {
     case io::Scheme::Cog2D: {  // (7.6), (7.7)
       auto cmd = cog_.update(s_, s_star_, est->measurement.det_H);
-      if (!cmd.ok()) {
-        out.failure = cmd.message;
-        return out;
-      }
-      const Vec2 bg = dstar_factor * cmd.value->beta_gamma;
+      if (!cmd) return cmd.error();
+      const Vec2 bg = dstar_factor * cmd->beta_gamma;
       out.demand << bg.x(), bg.y(), 0.0, 0.0;
-      out.e.head<2>() = cmd.value->pid.e;
-      out.integral.head<2>() = cmd.value->pid.integral;
+      out.e.head<2>() = cmd->pid.e;
+      out.integral.head<2>() = cmd->pid.integral;
       return out;
     }
     case io::Scheme::ImageBased: {  // (1.9): depths taken as d* (the desired depth)
       Z_.assign(s_.size(), dstar_factor * dstar_ * est->measurement.det_H);
       auto cmd = servo::imageBasedLaw(s_, s_star_, Z_, {.lambda = lambda_});
-      if (!cmd.ok()) {
-        out.failure = cmd.message;
-        return out;
-      }
-      const Vec6& T = cmd.value->T_c;
+      if (!cmd) return cmd.error();
+      const Vec6& T = cmd->T_c;
       out.demand << T[0], T[1], T[2], T[5];
-      out.e.head<2>() = cmd.value->e.head<2>();
+      out.e.head<2>() = cmd->e.head<2>();
       return out;
     }
     default: break;
@@ -89,24 +81,18 @@ ControlOutput Controller::update(const Correspondences& obs, const PlaneEstimate
   servo::TaskOptions task_options = task_options_;
   task_options.d_star *= dstar_factor;
   auto task = servo::twoHalfDTask(est->measurement, task_options);  // (6.14)
-  if (!task.ok()) {
-    out.failure = "task function undefined: " + task.message;
-    return out;
-  }
-  out.e = task.value->e;
+  if (!task) return core::fail(task.failure(), "task function undefined: " + std::string(task.message()));
+  out.e = task->e;
   if (scheme_ == io::Scheme::TwoHalfDFull) {  // (6.19)-(6.21)
-    auto cmd = servo::proportionalLaw(*task.value, Kp_, lambda_);
-    if (!cmd.ok()) out.failure = "6-d.o.f. law undefined: " + cmd.message;
-    else out.demand = cmd.value->nu_r;
+    auto cmd = servo::proportionalLaw(*task, Kp_, lambda_);
+    if (!cmd) return core::fail(cmd.failure(), "6-d.o.f. law undefined: " + std::string(cmd.message()));
+    out.demand = cmd->nu_r;
     return out;
   }
-  auto cmd = reduced_.update(*task.value);  // (6.26)
-  if (!cmd.ok()) {
-    out.failure = "reduced law undefined: " + cmd.message;
-  } else {
-    out.demand = cmd.value->nu_r;
-    out.integral = cmd.value->pid.integral;
-  }
+  auto cmd = reduced_.update(*task);  // (6.26)
+  if (!cmd) return core::fail(cmd.failure(), "reduced law undefined: " + std::string(cmd.message()));
+  out.demand = cmd->nu_r;
+  out.integral = cmd->pid.integral;
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "seahold/core/result.hpp"
 #include "seahold/io/scenario.hpp"
 #include "seahold/servo/control_law.hpp"
 #include "seahold/sim/correspondences.hpp"
@@ -16,7 +17,6 @@ struct ControlOutput {
   Vec4 demand = Vec4::Zero();   ///< [u v w r] thrust demand
   Vec6 e = Vec6::Zero();        ///< the task function (2-D schemes: e_x, e_y in the first two)
   Vec6 integral = Vec6::Zero(); ///< the PID's integral of e after this sample (2-D: first two; zero without a PID)
-  std::optional<std::string> failure;  ///< why no command could be computed
 };
 
 class Controller {
@@ -27,8 +27,9 @@ class Controller {
   /// One sample: est is the plane estimate of this period (absent for the ground-truth PID).
   /// dstar_factor scales the law's d* (2.5d, ibvs) or Z_g* (2d-cog), the dstar fault; the 2d-cog
   /// command is linear in Z_g* (7.6), (7.7), so its demand is scaled.
-  ControlOutput update(const Correspondences& obs, const PlaneEstimate* est, const Vec2& position_error_W,
-                       const Vec2& velocity_W, double dstar_factor = 1.0);
+  /// Fails, with the reason, when no command can be computed.
+  core::Result<ControlOutput> update(const Correspondences& obs, const PlaneEstimate* est,
+                                     const Vec2& position_error_W, const Vec2& velocity_W, double dstar_factor = 1.0);
 
  private:
   io::Scheme scheme_;

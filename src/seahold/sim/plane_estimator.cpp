@@ -12,7 +12,6 @@
 
 namespace seahold::sim {
 
-using geometry::GeometryFailure;
 
 namespace {
 
@@ -59,20 +58,20 @@ bool translationResolved(const Vec3& sigma_H, double rms_transfer_error, int num
 
 PlaneEstimator::PlaneEstimator(PlaneEstimatorOptions options) : options_(options), prior_n_d_(options.n_star) {}
 
-geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
+core::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
                                                          const Vec2& m_star_ctrl, const std::optional<Vec2>& m_ctrl,
                                                          Rng& rng) {
   PlaneEstimate out;
   double fit_error = 0.0;
   if (options_.robust) {
     auto fit = geometry::fitHomographyRobust(m_d, m_c, rng);
-    if (!fit) return geometry::Result<PlaneEstimate>::failed(fit.failure(), fit.message());
+    if (!fit) return fit.error();
     out.H = fit->H;
     out.num_inliers = fit->num_inliers;
     fit_error = fit->rms_inlier_error;
   } else {
     auto fit = geometry::fitHomographyDlt(m_d, m_c);
-    if (!fit) return geometry::Result<PlaneEstimate>::failed(fit.failure(), fit.message());
+    if (!fit) return fit.error();
     out.H = fit->H;
     out.num_inliers = static_cast<int>(m_d.size());
     fit_error = fit->rms_transfer_error;
@@ -81,8 +80,9 @@ geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>
     out.measurement.det_H = out.H.determinant();
     return out;
   }
-  const auto tsai = geometry::decomposeHomographyTsai(out.H);
-  if (!tsai.ok()) return geometry::Result<PlaneEstimate>::failed(tsai.failure, tsai.message);
+  const auto decomposition = geometry::decomposeHomographyTsai(out.H);
+  if (!decomposition) return decomposition.error();
+  const geometry::TsaiDecomposition& tsai = *decomposition;
   auto motion = geometry::selectMotion(tsai, m_d, prior_n_d_);
   bool normal_observable = tsai.normal_observable;
   if (!motion && tsai.count > 0 && !translationResolved(tsai.sigma, fit_error, out.num_inliers, spread(m_d))) {
@@ -94,13 +94,13 @@ geometry::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>
     normal_observable = false;
   }
   if (!motion)
-    return geometry::Result<PlaneEstimate>::failed(GeometryFailure::NoValidSolution,
+    return core::Result<PlaneEstimate>::failed(core::Failure::NoValidSolution,
                                                    "no decomposition puts every point in front of both cameras");
   const Vec2& md = m_star_ctrl;
   const Vec2 mc = m_ctrl ? *m_ctrl : geometry::transferPoint(out.H, m_star_ctrl);
   const auto ratio = geometry::depthRatio(out.H, motion->cRd, motion->n_d, md, mc);
   if (!ratio)
-    return geometry::Result<PlaneEstimate>::failed(GeometryFailure::SingularMatrix,
+    return core::Result<PlaneEstimate>::failed(core::Failure::SingularMatrix,
                                                    "the depth ratio Z/Z* of the controlled point is undefined");
   if (normal_observable) prior_n_d_ = motion->n_d;
   servo::TwoHalfDMeasurement& meas = out.measurement;

@@ -15,7 +15,7 @@
 
 #include "seahold/core/random.hpp"
 #include "seahold/core/types.hpp"
-#include "seahold/geometry/result.hpp"
+#include "seahold/core/result.hpp"
 #include "seahold/servo/task_function.hpp"
 
 namespace seahold::sim {
@@ -46,7 +46,7 @@ class PlaneEstimator {
   /// (used with tracked features, where any one feature may be lost). Fails (with the geometry
   /// module's reason) for a degenerate or too small set, and with NoValidSolution when every
   /// decomposition puts a point behind a camera and the translation is resolved.
-  geometry::Result<PlaneEstimate> estimate(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
+  core::Result<PlaneEstimate> estimate(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
                                            const Vec2& m_star_ctrl, const std::optional<Vec2>& m_ctrl, Rng& rng);
   void reset() { prior_n_d_ = options_.n_star; }
 

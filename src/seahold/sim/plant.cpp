@@ -50,7 +50,7 @@ std::optional<std::string> Plant::advance(const Vec4& U, const Vec3& Vc_W, doubl
     return std::nullopt;
   }
   const auto prop = vehicle::propagate(model_, state_, Vc_W, U, T_s, scenario_.integration_step);
-  if (!prop.ok()) return std::string("the vehicle state became non-finite or singular");
+  if (!prop) return std::string("the vehicle state became non-finite or singular");
   return std::nullopt;
 }
 

@@ -227,8 +227,11 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     // the law is not run and its last command is held.
     ControlOutput control;
     const Vec2 position_error = state.eta.head<2>() - sc.eta0.head<2>();
+    std::optional<std::string> no_command;  // why the law gave no command
     if (!controller.needsImage()) {
-      control = controller.update(obs, nullptr, position_error, plant.velocityW());
+      auto cmd = controller.update(obs, nullptr, position_error, plant.velocityW());
+      if (cmd) control = *cmd;
+      else no_command = std::string(cmd.message());
       fresh = true;
     } else if (!fresh) {
       control = held;
@@ -251,8 +254,10 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       if (!est) {
         stop = StopEvent{Status::Lost, fmt::format("homography estimation failed at t = {:.1f} s: {}", t, est.message())};
       } else {
-        control = controller.update(obs, &*est, position_error, plant.velocityW(), af.dstar_factor);
-        if (!control.failure) {
+        auto cmd = controller.update(obs, &*est, position_error, plant.velocityW(), af.dstar_factor);
+        if (!cmd) no_command = std::string(cmd.message());
+        if (cmd) {
+          control = *cmd;
           held = control;
           const double a = 1.0 - std::exp(-ctl.Ts / kHoldFilterS);
           safe_demand = have_safe ? Vec4(safe_demand + a * (control.demand - safe_demand)) : control.demand;
@@ -260,8 +265,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
         }
       }
     }
-    if (control.failure)
-      stop = StopEvent{Status::Lost, fmt::format("no command at t = {:.1f} s: {}", t, *control.failure)};
+    if (no_command) stop = StopEvent{Status::Lost, fmt::format("no command at t = {:.1f} s: {}", t, *no_command)};
     const vehicle::ThrusterCommand thrust = vehicle::thrusterMapping(control.demand, {.saturate = ctl.saturation});
     pending.push_back(thrust.U);
     Vec4 U = pending.front();  // the command of `delay` periods ago acts now

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 
@@ -41,15 +42,13 @@ Eigen::Matrix<double, 12, 1> stateDerivative(const VehicleModel& model, const Ve
   return d;
 }
 
-PropagateResult propagate(const VehicleModel& model, VehicleState& state, const Vec3& Vc_W,
+core::Result<Propagation> propagate(const VehicleModel& model, VehicleState& state, const Vec3& Vc_W,
                           const Vec4& U, double duration, double h) {
   SEAHOLD_CHECK(std::isfinite(duration) && duration >= 0.0, "duration must be finite and >= 0");
   SEAHOLD_CHECK(std::isfinite(h) && h > 0.0, "step h must be finite and > 0");
-  PropagateResult result;
-  if (!state.eta.allFinite() || !state.nu.allFinite() || !Vc_W.allFinite() || !U.allFinite()) {
-    result.status = PropagateStatus::non_finite_input;
-    return result;
-  }
+  Propagation result;
+  if (!state.eta.allFinite() || !state.nu.allFinite() || !Vc_W.allFinite() || !U.allFinite())
+    return core::fail(core::Failure::NonFiniteInput, "the state, the current or the thrust is not finite");
 
   State12 x;
   for (int i = 0; i < 6; ++i) {
@@ -77,20 +76,19 @@ PropagateResult propagate(const VehicleModel& model, VehicleState& state, const 
     const double dt = (k < static_cast<long>(n_full)) ? h : rest;
     State12 next = x;
     stepper.do_step(system, next, t, dt);
-    if (!allFinite(next)) {
-      result.status = PropagateStatus::non_finite_state;
-      break;
-    }
-    if (nearEulerSingularity(next)) {
-      result.status = PropagateStatus::euler_singularity;
-      break;
+    const bool finite = allFinite(next);
+    if (!finite || nearEulerSingularity(next)) {
+      unpack(x, state.eta, state.nu);
+      if (!finite)
+        return core::fail(core::Failure::NonFiniteState, "a step produced a non-finite state at t = " + std::to_string(t) + " s");
+      return core::fail(core::Failure::EulerSingularity,
+                        "the pitch reached +-90 deg (Euler singularity) at t = " + std::to_string(t) + " s");
     }
     x = next;
     t += dt;
     ++result.steps;
   }
-  if (result.ok()) t = duration;
-  result.time_s = t;
+  result.time_s = duration;
   unpack(x, state.eta, state.nu);
   return result;
 }

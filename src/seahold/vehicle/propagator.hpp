@@ -16,30 +16,25 @@
 // everywhere: B(3,1) = 30 u/|u| jumps at u = 0 (by 60 u~(|u~| + D_u) N in a current) and |U|
 // has kinks; fixed-step RK4 integrates through such switches with a local first-order error
 // in the step that contains them, which h = 10 ms keeps small.
+#include "seahold/core/result.hpp"
 #include "seahold/vehicle/vehicle_model.hpp"
 
 namespace seahold::vehicle {
 
 inline constexpr double kDefaultStepS = 0.01;
 
-enum class PropagateStatus {
-  ok,
-  non_finite_input,   ///< the state, Vc_W or U was not finite on entry; nothing was integrated
-  non_finite_state,   ///< a step produced a NaN or infinite state
-  euler_singularity,  ///< a step took theta to within 1e-6 rad of +-pi/2 (or past), where J2 is singular
-};
-
-struct PropagateResult {
-  PropagateStatus status = PropagateStatus::ok;
-  double time_s = 0.0;  ///< time integrated; the state holds the value at that time
+struct Propagation {
+  double time_s = 0.0;  ///< time integrated (the duration)
   int steps = 0;
-  bool ok() const { return status == PropagateStatus::ok; }
 };
 
 /// Advances state by duration (s) under the constant current Vc_W (W frame, m/s) and inputs U.
-/// On failure the state is left at the last finite, regular value and the result says why.
+/// Fails with NonFiniteInput (the state, Vc_W or U not finite on entry; nothing integrated),
+/// NonFiniteState (a step produced a NaN or infinite state) or EulerSingularity (a step took
+/// theta to within 1e-6 rad of +-pi/2, or past, where J2 is singular); the state is then left
+/// at the last finite, regular value and the message names the time reached.
 /// Preconditions (checked): duration >= 0, h > 0, both finite.
-PropagateResult propagate(const VehicleModel& model, VehicleState& state, const Vec3& Vc_W,
+core::Result<Propagation> propagate(const VehicleModel& model, VehicleState& state, const Vec3& Vc_W,
                           const Vec4& U, double duration, double h = kDefaultStepS);
 
 /// eta_dot and nu_dot stacked: the right-hand side that propagate integrates.
