@@ -4,10 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include "seahold/experiments/sweep.hpp"
+#include "seahold/geometry/planar_motion_estimator.hpp"
 #include "seahold/io/scenario.hpp"
 #include "seahold/io/vehicle_file.hpp"
 #include "seahold/servo/control_law.hpp"
-#include "seahold/sim/plane_estimator.hpp"
+#include "seahold/sim/controller.hpp"
 #include "seahold/sim/point_sensor.hpp"
 #include "seahold/sim/run.hpp"
 #include "seahold/vehicle/propagator.hpp"
@@ -41,7 +42,7 @@ void BM_Estimate(benchmark::State& state) {
   Rng rng(1);
   const std::vector<Vec2> m_d = sensor.observe(Pose::identity(), rng).m;
   const std::vector<Vec2> m_c = sensor.observe(offStation(), rng).m;
-  sim::PlaneEstimator estimator({});
+  geometry::PlanarMotionEstimator estimator({});
   for (auto _ : state) benchmark::DoNotOptimize(estimator.estimate(m_d, m_c, m_d[0], m_c[0], rng));
 }
 BENCHMARK(BM_Estimate);
@@ -51,11 +52,11 @@ void BM_Control(benchmark::State& state) {
   Rng rng(1);
   const std::vector<Vec2> m_d = sensor.observe(Pose::identity(), rng).m;
   const std::vector<Vec2> m_c = sensor.observe(offStation(), rng).m;
-  sim::PlaneEstimator estimator({});
+  geometry::PlanarMotionEstimator estimator({});
   const auto est = estimator.estimate(m_d, m_c, m_d[0], m_c[0], rng);
   servo::ReducedTwoHalfDController law;
   for (auto _ : state) {
-    const auto task = servo::twoHalfDTask(est->measurement);
+    const auto task = servo::twoHalfDTask(sim::twoHalfDMeasurement(*est));
     benchmark::DoNotOptimize(law.update(*task));
   }
 }

@@ -7,7 +7,7 @@
 #include "seahold/io/scenario.hpp"
 #include "seahold/io/vehicle_file.hpp"
 #include "seahold/sim/image_sensor.hpp"
-#include "seahold/sim/plane_estimator.hpp"
+#include "seahold/geometry/planar_motion_estimator.hpp"
 #include "seahold/sim/run.hpp"
 #include "seahold/vehicle/propagator.hpp"
 
@@ -57,7 +57,7 @@ void BM_EstimateRansac20(benchmark::State& state) {
   std::vector<Vec2> md, mc;
   for (std::size_t i = 0; i < obs.size(); ++i)
     if (obs.visible[i]) md.push_back(obs.m_star[i]), mc.push_back(obs.m[i]);
-  sim::PlaneEstimator est({.robust = true});
+  geometry::PlanarMotionEstimator est({.robust = true});
   for (auto _ : state) benchmark::DoNotOptimize(est.estimate(md, mc, md[0], std::nullopt, rng));
 }
 BENCHMARK(BM_EstimateRansac20);

@@ -30,9 +30,7 @@
 #include "seahold/core/error.hpp"
 #include "seahold/core/random.hpp"
 #include "seahold/core/rotation.hpp"
-#include "seahold/geometry/depth_ratio.hpp"
-#include "seahold/geometry/robust_homography.hpp"
-#include "seahold/geometry/tsai_decomposition.hpp"
+#include "seahold/geometry/planar_motion_estimator.hpp"
 #include "seahold/io/atomic_file.hpp"
 #include "seahold/tracking/tracker.hpp"
 
@@ -189,7 +187,8 @@ camera::Intrinsics loadCamera(const std::string& file) {
 std::string fixed(double v) { return fmt::format("{:.6g}", v); }
 
 /// One row of motion.csv after the frame and n_tracked columns (empty fields if no estimate).
-std::string motionFields(const tracking::Tracker& tracker, const camera::Intrinsics& K, Rng& rng, Vec3& prior_n_d) {
+std::string motionFields(const tracking::Tracker& tracker, const camera::Intrinsics& K, Rng& rng,
+                         geometry::PlanarMotionEstimator& estimator) {
   constexpr int kFields = 9 + 3 + 3 + 3 + 1;
   const std::string empty = std::string(kFields - 1, ',');
   std::vector<Vec2> m_d, m_c;
@@ -199,7 +198,7 @@ std::string motionFields(const tracking::Tracker& tracker, const camera::Intrins
     m_c.push_back(camera::normalisedFromPixel(K, f.position_px));
   }
   if (m_d.size() < 4) return empty;
-  const auto fit = geometry::fitHomographyRobust(m_d, m_c, rng);  // (R3.6)
+  const auto fit = estimator.fitHomography(m_d, m_c, rng);  // RANSAC (R3.6)
   if (!fit) return empty;
   const Mat3& H = fit->H;
   Mat3 Hp = K.A() * H * K.Ainv();
@@ -208,19 +207,18 @@ std::string motionFields(const tracking::Tracker& tracker, const camera::Intrins
   std::string row;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) row += (row.empty() ? "" : ",") + fixed(Hp(r, c));
-  const auto tsai = geometry::decomposeHomographyTsai(H);
-  const auto motion = tsai ? geometry::selectMotion(*tsai, m_d, prior_n_d) : std::nullopt;
-  if (!motion) return row + std::string(kFields - 9, ',');
-  if (tsai->normal_observable) prior_n_d = motion->n_d;
-  const Vec3 rpy_deg = rpyFromRotation(motion->cRd) * (180.0 / M_PI);
-  for (int i = 0; i < 3; ++i) row += "," + fixed(rpy_deg(i));
-  for (int i = 0; i < 3; ++i) row += "," + fixed(motion->ctd_over_d(i));
-  for (int i = 0; i < 3; ++i) row += "," + fixed(motion->n_d(i));
+  // The depth ratio at the centroid of the tracked features, transferred by H.
   Vec2 centroid_d = Vec2::Zero();
   for (const Vec2& m : m_d) centroid_d += m;
   centroid_d /= static_cast<double>(m_d.size());
-  const auto ratio = geometry::depthRatio(H, motion->cRd, motion->n_d, centroid_d, geometry::transferPoint(H, centroid_d));
-  row += "," + (ratio ? fixed(*ratio) : std::string());
+  const auto est = estimator.decompose(*fit, m_d, centroid_d, std::nullopt);
+  if (!est) return row + std::string(kFields - 9, ',');
+  const geometry::PlanarMotion& motion = est->motion;
+  const Vec3 rpy_deg = rpyFromRotation(motion.cRd) * (180.0 / M_PI);
+  for (int i = 0; i < 3; ++i) row += "," + fixed(rpy_deg(i));
+  for (int i = 0; i < 3; ++i) row += "," + fixed(motion.ctd_over_d(i));
+  for (int i = 0; i < 3; ++i) row += "," + fixed(motion.n_d(i));
+  row += "," + fixed(est->Z_ratio);
   return row;
 }
 
@@ -282,7 +280,7 @@ void trackCommand(const TrackArgs& a) {
   if (!video.isOpened()) spdlog::warn("seahold track: cannot open an mp4v video writer; no overlay.mp4");
 
   Rng rng = Rng::stream(0, "track-homography");
-  Vec3 prior_n_d = Vec3::UnitZ();
+  geometry::PlanarMotionEstimator estimator({.robust = true, .n_star = Vec3::UnitZ()});
   cv::Mat bgr;
   std::string end;
   int frame = 0;
@@ -293,7 +291,7 @@ void trackCommand(const TrackArgs& a) {
                           tracking::toString(f.status), tracking::toString(f.reason));
     }
     tracks.write(rows);
-    motion.write(fmt::format("{},{},{}\n", frame, tracker.summary().n_tracked, motionFields(tracker, K, rng, prior_n_d)));
+    motion.write(fmt::format("{},{},{}\n", frame, tracker.summary().n_tracked, motionFields(tracker, K, rng, estimator)));
     if (video.isOpened()) {
       drawOverlay(grey, tracker, frame, bgr);
       video.write(bgr);

@@ -1,5 +1,5 @@
 seahold_module(sim
-  SOURCES outcome.cpp point_sensor.cpp image_sensor.cpp plane_estimator.cpp controller.cpp plant.cpp
+  SOURCES outcome.cpp point_sensor.cpp image_sensor.cpp controller.cpp plant.cpp
           camera_video.cpp fault_schedule.cpp run.cpp
   DEPS seahold::io seahold::vehicle seahold::rig seahold::geometry seahold::servo seahold::scene seahold::tracking
        seahold::camera fmt::fmt nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -28,6 +28,15 @@ servo::PidOptions<2> planarPid(const io::ControlConfig& c) {
 
 }  // namespace
 
+servo::TwoHalfDMeasurement twoHalfDMeasurement(const geometry::PlanarMotionEstimate& est) {
+  return {.cRd = est.motion.cRd,
+          .n_d = est.motion.n_d,
+          .det_H = est.det_H,
+          .m = est.m,
+          .m_star = est.m_star,
+          .Z_ratio = est.Z_ratio};
+}
+
 Controller::Controller(const io::Scenario& sc)
     : scheme_(sc.control.scheme),
       lambda_(sc.control.lambda),
@@ -41,7 +50,7 @@ Controller::Controller(const io::Scenario& sc)
       ground_truth_({.pid = planarPid(sc.control)}),
       dstar_(sc.control.dstar) {}
 
-core::Result<ControlOutput> Controller::update(const Correspondences& obs, const PlaneEstimate* est,
+core::Result<ControlOutput> Controller::update(const Correspondences& obs, const geometry::PlanarMotionEstimate* est,
                                               const Vec2& position_error_W, const Vec2& velocity_W,
                                               double dstar_factor) {
   ControlOutput out;
@@ -59,7 +68,7 @@ core::Result<ControlOutput> Controller::update(const Correspondences& obs, const
 
   switch (scheme_) {
     case io::Scheme::Cog2D: {  // (7.6), (7.7)
-      auto cmd = cog_.update(s_, s_star_, est->measurement.det_H);
+      auto cmd = cog_.update(s_, s_star_, est->det_H);
       if (!cmd) return cmd.error();
       const Vec2 bg = dstar_factor * cmd->beta_gamma;
       out.demand << bg.x(), bg.y(), 0.0, 0.0;
@@ -68,7 +77,7 @@ core::Result<ControlOutput> Controller::update(const Correspondences& obs, const
       return out;
     }
     case io::Scheme::ImageBased: {  // (1.9): depths taken as d* (the desired depth)
-      Z_.assign(s_.size(), dstar_factor * dstar_ * est->measurement.det_H);
+      Z_.assign(s_.size(), dstar_factor * dstar_ * est->det_H);
       auto cmd = servo::imageBasedLaw(s_, s_star_, Z_, {.lambda = lambda_});
       if (!cmd) return cmd.error();
       const Vec6& T = cmd->T_c;
@@ -80,7 +89,7 @@ core::Result<ControlOutput> Controller::update(const Correspondences& obs, const
   }
   servo::TaskOptions task_options = task_options_;
   task_options.d_star *= dstar_factor;
-  auto task = servo::twoHalfDTask(est->measurement, task_options);  // (6.14)
+  auto task = servo::twoHalfDTask(twoHalfDMeasurement(*est), task_options);  // (6.14)
   if (!task) return core::fail(task.failure(), "task function undefined: " + std::string(task.message()));
   out.e = task->e;
   if (scheme_ == io::Scheme::TwoHalfDFull) {  // (6.19)-(6.21)

@@ -9,7 +9,7 @@
 #include "seahold/io/scenario.hpp"
 #include "seahold/servo/control_law.hpp"
 #include "seahold/sim/correspondences.hpp"
-#include "seahold/sim/plane_estimator.hpp"
+#include "seahold/geometry/planar_motion_estimator.hpp"
 
 namespace seahold::sim {
 
@@ -18,6 +18,9 @@ struct ControlOutput {
   Vec6 e = Vec6::Zero();        ///< the task function (2-D schemes: e_x, e_y in the first two)
   Vec6 integral = Vec6::Zero(); ///< the PID's integral of e after this sample (2-D: first two; zero without a PID)
 };
+
+/// The 2 1/2 D measurement (6.6), (6.13) of a planar-motion estimate.
+servo::TwoHalfDMeasurement twoHalfDMeasurement(const geometry::PlanarMotionEstimate& est);
 
 class Controller {
  public:
@@ -28,7 +31,7 @@ class Controller {
   /// dstar_factor scales the law's d* (2.5d, ibvs) or Z_g* (2d-cog), the dstar fault; the 2d-cog
   /// command is linear in Z_g* (7.6), (7.7), so its demand is scaled.
   /// Fails, with the reason, when no command can be computed.
-  core::Result<ControlOutput> update(const Correspondences& obs, const PlaneEstimate* est,
+  core::Result<ControlOutput> update(const Correspondences& obs, const geometry::PlanarMotionEstimate* est,
                                      const Vec2& position_error_W, const Vec2& velocity_W, double dstar_factor = 1.0);
 
  private:

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "seahold/geometry/planar_motion_estimator.hpp"
 #include "seahold/io/atomic_file.hpp"
 #include "seahold/io/csv_writer.hpp"
 #include "seahold/io/vehicle_file.hpp"
@@ -15,7 +16,6 @@
 #include "seahold/sim/controller.hpp"
 #include "seahold/sim/fault_schedule.hpp"
 #include "seahold/sim/image_sensor.hpp"
-#include "seahold/sim/plane_estimator.hpp"
 #include "seahold/sim/plant.hpp"
 #include "seahold/sim/point_sensor.hpp"
 #include "seahold/vehicle/thrusters.hpp"
@@ -156,7 +156,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   Sensor sensor(sc);
   Controller controller(sc);
   const bool planar_law = ctl.scheme == io::Scheme::Cog2D || ctl.scheme == io::Scheme::ImageBased;
-  PlaneEstimator estimator({.robust = tracked || ctl.estimator == io::Estimator::Ransac, .decompose = !planar_law});
+  geometry::PlanarMotionEstimator estimator({.robust = tracked || ctl.estimator == io::Estimator::Ransac, .decompose = !planar_law});
   Rng noise_rng = Rng::stream(sc.seed, "sensor-noise");
   Rng ransac_rng = Rng::stream(sc.seed, "ransac");
 

@@ -1,4 +1,4 @@
-#include "seahold/sim/plane_estimator.hpp"
+#include "seahold/geometry/planar_motion_estimator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,15 +8,13 @@
 #include "seahold/geometry/depth_ratio.hpp"
 #include "seahold/geometry/homography.hpp"
 #include "seahold/geometry/robust_homography.hpp"
-#include "seahold/geometry/tsai_decomposition.hpp"
 
-namespace seahold::sim {
-
+namespace seahold::geometry {
 
 namespace {
 
 /// RMS distance of the points from their centroid (normalised units; all points, inliers or not).
-double spread(const std::vector<Vec2>& m) {
+double spreadOf(const std::vector<Vec2>& m) {
   Vec2 c = Vec2::Zero();
   for (const Vec2& p : m) c += p;
   c /= static_cast<double>(m.size());
@@ -26,11 +24,11 @@ double spread(const std::vector<Vec2>& m) {
 }
 
 /// The rotation nearest H / sigma_2, U V^T (Tsai's case 3, (4.47)), t = 0; nullopt for det H < 0.
-std::optional<geometry::PlanarMotion> nearestRotation(const Mat3& H) {
+std::optional<PlanarMotion> nearestRotation(const Mat3& H) {
   const Eigen::JacobiSVD<Mat3, Eigen::NoQRPreconditioner> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Mat3 R = svd.matrixU() * svd.matrixV().transpose();
   if (!(R.determinant() > 0.0)) return std::nullopt;
-  geometry::PlanarMotion m;
+  PlanarMotion m;
   m.cRd = R;
   m.ctd_over_d = Vec3::Zero();
   return m;
@@ -56,61 +54,80 @@ bool translationResolved(const Vec3& sigma_H, double rms_transfer_error, int num
   return std::max(g12, g23) > 3.0 * 2.0 * E;
 }
 
-PlaneEstimator::PlaneEstimator(PlaneEstimatorOptions options) : options_(options), prior_n_d_(options.n_star) {}
+PlanarMotionEstimator::PlanarMotionEstimator(PlanarMotionEstimatorOptions options)
+    : options_(options), prior_n_d_(options.n_star) {}
 
-core::Result<PlaneEstimate> PlaneEstimator::estimate(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
-                                                         const Vec2& m_star_ctrl, const std::optional<Vec2>& m_ctrl,
-                                                         Rng& rng) {
-  PlaneEstimate out;
-  double fit_error = 0.0;
+core::Result<HomographyEstimate> PlanarMotionEstimator::fitHomography(const std::vector<Vec2>& m_d,
+                                                                     const std::vector<Vec2>& m_c, Rng& rng) const {
+  HomographyEstimate out;
   if (options_.robust) {
-    auto fit = geometry::fitHomographyRobust(m_d, m_c, rng);
+    auto fit = fitHomographyRobust(m_d, m_c, rng);
     if (!fit) return fit.error();
     out.H = fit->H;
     out.num_inliers = fit->num_inliers;
-    fit_error = fit->rms_inlier_error;
+    out.rms_transfer_error = fit->rms_inlier_error;
   } else {
-    auto fit = geometry::fitHomographyDlt(m_d, m_c);
+    auto fit = fitHomographyDlt(m_d, m_c);
     if (!fit) return fit.error();
     out.H = fit->H;
     out.num_inliers = static_cast<int>(m_d.size());
-    fit_error = fit->rms_transfer_error;
+    out.rms_transfer_error = fit->rms_transfer_error;
   }
-  if (!options_.decompose) {
-    out.measurement.det_H = out.H.determinant();
-    return out;
-  }
-  const auto decomposition = geometry::decomposeHomographyTsai(out.H);
+  out.spread = spreadOf(m_d);
+  return out;
+}
+
+core::Result<PlanarMotionEstimate> PlanarMotionEstimator::decompose(const HomographyEstimate& fit,
+                                                                   const std::vector<Vec2>& m_d,
+                                                                   const Vec2& m_star_ctrl,
+                                                                   const std::optional<Vec2>& m_ctrl) {
+  PlanarMotionEstimate out;
+  out.H = fit.H;
+  out.num_inliers = fit.num_inliers;
+  out.det_H = fit.H.determinant();
+  const auto decomposition = decomposeHomographyTsai(fit.H);
   if (!decomposition) return decomposition.error();
-  const geometry::TsaiDecomposition& tsai = *decomposition;
-  auto motion = geometry::selectMotion(tsai, m_d, prior_n_d_);
+  const TsaiDecomposition& tsai = *decomposition;
+  auto motion = selectMotion(tsai, m_d, prior_n_d_);
   bool normal_observable = tsai.normal_observable;
-  if (!motion && tsai.count > 0 && !translationResolved(tsai.sigma, fit_error, out.num_inliers, spread(m_d))) {
+  if (!motion && tsai.count > 0 &&
+      !translationResolved(tsai.sigma, fit.rms_transfer_error, fit.num_inliers, fit.spread)) {
     // Every candidate puts a point behind a camera, but the singular-value gaps (which carry
     // t/d) are within the fit's noise: the normal is not observable and H is a rotation to
     // within the noise, Tsai's case 3 (A11). See translationResolved.
-    motion = nearestRotation(out.H);
+    motion = nearestRotation(fit.H);
     if (motion) motion->n_d = prior_n_d_.normalized();
     normal_observable = false;
   }
   if (!motion)
-    return core::Result<PlaneEstimate>::failed(core::Failure::NoValidSolution,
-                                                   "no decomposition puts every point in front of both cameras");
+    return core::fail(core::Failure::NoValidSolution, "no decomposition puts every point in front of both cameras");
   const Vec2& md = m_star_ctrl;
-  const Vec2 mc = m_ctrl ? *m_ctrl : geometry::transferPoint(out.H, m_star_ctrl);
-  const auto ratio = geometry::depthRatio(out.H, motion->cRd, motion->n_d, md, mc);
-  if (!ratio)
-    return core::Result<PlaneEstimate>::failed(core::Failure::SingularMatrix,
-                                                   "the depth ratio Z/Z* of the controlled point is undefined");
+  const Vec2 mc = m_ctrl ? *m_ctrl : transferPoint(fit.H, m_star_ctrl);
+  const auto ratio = depthRatio(fit.H, motion->cRd, motion->n_d, md, mc);
+  if (!ratio) return core::fail(core::Failure::SingularMatrix, "the depth ratio Z/Z* of the controlled point is undefined");
   if (normal_observable) prior_n_d_ = motion->n_d;
-  servo::TwoHalfDMeasurement& meas = out.measurement;
-  meas.cRd = motion->cRd;
-  meas.n_d = motion->n_d;
-  meas.det_H = out.H.determinant();
-  meas.m = mc;
-  meas.m_star = md;
-  meas.Z_ratio = *ratio;
+  out.motion = *motion;
+  out.normal_observable = normal_observable;
+  out.m = mc;
+  out.m_star = md;
+  out.Z_ratio = *ratio;
   return out;
 }
 
-}  // namespace seahold::sim
+core::Result<PlanarMotionEstimate> PlanarMotionEstimator::estimate(const std::vector<Vec2>& m_d,
+                                                                  const std::vector<Vec2>& m_c,
+                                                                  const Vec2& m_star_ctrl,
+                                                                  const std::optional<Vec2>& m_ctrl, Rng& rng) {
+  auto fit = fitHomography(m_d, m_c, rng);
+  if (!fit) return fit.error();
+  if (!options_.decompose) {
+    PlanarMotionEstimate out;
+    out.H = fit->H;
+    out.num_inliers = fit->num_inliers;
+    out.det_H = fit->H.determinant();
+    return out;
+  }
+  return decompose(*fit, m_d, m_star_ctrl, m_ctrl);
+}
+
+}  // namespace seahold::geometry

@@ -1,4 +1,4 @@
-#include "seahold/sim/plane_estimator.hpp"
+#include "seahold/geometry/planar_motion_estimator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,14 +10,14 @@
 #include "seahold/geometry/homography.hpp"
 #include "seahold/geometry/tsai_decomposition.hpp"
 
-namespace seahold::sim {
+namespace seahold::geometry {
 namespace {
 
 /// Exact correspondences of the points m_d through the motion (cRd, t/d, n_d).
 std::vector<Vec2> transfer(const Mat3& cRd, const Vec3& t, const Vec3& n, const std::vector<Vec2>& m_d) {
-  const Mat3 H = geometry::homographyFromMotion(cRd, t, n);
+  const Mat3 H = homographyFromMotion(cRd, t, n);
   std::vector<Vec2> m_c;
-  for (const Vec2& m : m_d) m_c.push_back(geometry::transferPoint(H, m));
+  for (const Vec2& m : m_d) m_c.push_back(transferPoint(H, m));
   return m_c;
 }
 
@@ -29,7 +29,7 @@ std::vector<Vec2> grid(double half_width, int per_side) {
   return m;
 }
 
-TEST(PlaneEstimator, RecoversTheMotionAndTheDepthRatioOfExactPoints) {
+TEST(PlanarMotionEstimator, RecoversTheMotionAndTheDepthRatioOfExactPoints) {
   // A plane tilted 20 deg, a motion of 0.1 rad and 0.2 d: cRd, n_d and Z/Z* of (6.6) against
   // the scene's own values.
   const Vec3 n(std::sin(0.35), 0.0, std::cos(0.35));
@@ -37,20 +37,20 @@ TEST(PlaneEstimator, RecoversTheMotionAndTheDepthRatioOfExactPoints) {
   const Vec3 t(0.12, -0.08, 0.1);
   const auto m_d = grid(0.3, 4);
   const auto m_c = transfer(R, t, n, m_d);
-  PlaneEstimator est({.n_star = Vec3::UnitZ()});
+  PlanarMotionEstimator est({.n_star = Vec3::UnitZ()});
   Rng rng(1);
   const auto r = est.estimate(m_d, m_c, m_d[5], m_c[5], rng);
   ASSERT_TRUE(r) << r.message();
-  EXPECT_LT((r->measurement.cRd - R).norm(), 1e-9);
-  EXPECT_LT((r->measurement.n_d - n).norm(), 1e-9);
+  EXPECT_LT((r->motion.cRd - R).norm(), 1e-9);
+  EXPECT_LT((r->motion.n_d - n).norm(), 1e-9);
   // Z_d = d / n^T m~_d; Z_c = (n^T m~_d)^-1 d (H m~_d)_3 with H unscaled = R + t n^T.
   const Vec3 md = m_d[5].homogeneous();
   const double Z_ratio = (R * md + t * n.dot(md))(2);  // Z_c / Z_d
-  EXPECT_NEAR(r->measurement.Z_ratio, Z_ratio, 1e-9);
-  EXPECT_NEAR(r->measurement.det_H, (R + t * n.transpose()).determinant(), 1e-9);
+  EXPECT_NEAR(r->Z_ratio, Z_ratio, 1e-9);
+  EXPECT_NEAR(r->det_H, (R + t * n.transpose()).determinant(), 1e-9);
 }
 
-TEST(PlaneEstimator, FailsWhenEveryDecompositionPutsAPointBehindACamera) {
+TEST(PlanarMotionEstimator, FailsWhenEveryDecompositionPutsAPointBehindACamera) {
   // A plane tilted 50 deg about y and a point at x = -2 (63 deg off axis on the far side):
   // n^T m~ < 0 there, so the true decomposition puts it behind D; its mirror (-n) puts the
   // others behind, and the second pair's normal (near the direction of t, 70 deg off axis)
@@ -61,14 +61,14 @@ TEST(PlaneEstimator, FailsWhenEveryDecompositionPutsAPointBehindACamera) {
   const std::vector<Vec2> m_d{{-2.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}, {0.5, 0.5}, {-0.5, 0.3}};
   const auto m_c = transfer(R, t, n, m_d);
   // The premise: Tsai's candidates exist and none passes A11's test.
-  const auto fit = geometry::fitHomographyDlt(m_d, m_c);
+  const auto fit = fitHomographyDlt(m_d, m_c);
   ASSERT_TRUE(fit);
-  const auto tsai = geometry::decomposeHomographyTsai(fit->H);
+  const auto tsai = decomposeHomographyTsai(fit->H);
   ASSERT_TRUE(tsai);
   ASSERT_EQ(tsai->count, 4);
-  ASSERT_FALSE(geometry::selectMotion(*tsai, m_d, Vec3::UnitZ()));
+  ASSERT_FALSE(selectMotion(*tsai, m_d, Vec3::UnitZ()));
 
-  PlaneEstimator est({});
+  PlanarMotionEstimator est({});
   Rng rng(1);
   const auto r = est.estimate(m_d, m_c, m_d[4], m_c[4], rng);
   ASSERT_FALSE(r);
@@ -76,7 +76,7 @@ TEST(PlaneEstimator, FailsWhenEveryDecompositionPutsAPointBehindACamera) {
   EXPECT_NE(std::string(r.message()).find("in front"), std::string::npos);
 }
 
-TEST(PlaneEstimator, TranslationResolvedAgainstTheFitNoise) {
+TEST(PlanarMotionEstimator, TranslationResolvedAgainstTheFitNoise) {
   // 25 points of spread 0.2 with 1e-3 of transfer noise: a fit error ||E|| ~ 2e-3 / (5 x 0.2)
   // = 2e-3, so gaps below 6 ||E|| = 1.2e-2 are noise.
   const double spread = 0.2, rms = 1e-3 * std::sqrt(1.0 - 4.0 / 25.0);
@@ -87,7 +87,7 @@ TEST(PlaneEstimator, TranslationResolvedAgainstTheFitNoise) {
   EXPECT_TRUE(translationResolved(Vec3(1.005, 1.0, 0.997), rms, 4, spread));
 }
 
-TEST(PlaneEstimator, NoisyPointsOnStationKeepEveryPointInFrontOrThePriorNormal) {
+TEST(PlanarMotionEstimator, NoisyPointsOnStationKeepEveryPointInFrontOrThePriorNormal) {
   // On station (t/d = 1e-5, far below the noise), pixel-level noise makes the case-1 normal
   // noise. Each estimate must either put every point in front of D (A11) or, when no candidate
   // does, report the prior normal (case 3); it must never fail or pick a candidate with a
@@ -103,10 +103,10 @@ TEST(PlaneEstimator, NoisyPointsOnStationKeepEveryPointInFrontOrThePriorNormal) 
     std::vector<Vec2> m_c = exact;
     for (Vec2& m : m_c) m += Vec2(rng.normal(0.0, 2e-3), rng.normal(0.0, 2e-3));
     const Vec3 prior(0.0, 0.0, 1.0);
-    PlaneEstimator est({.n_star = prior});
+    PlanarMotionEstimator est({.n_star = prior});
     const auto r = est.estimate(m_d, m_c, m_d[12], m_c[12], rng);
     ASSERT_TRUE(r) << "trial " << trial << ": " << r.message();
-    const Vec3& nd = r->measurement.n_d;
+    const Vec3& nd = r->motion.n_d;
     if (nd == prior) {
       ++unobservable;
       continue;
@@ -118,4 +118,4 @@ TEST(PlaneEstimator, NoisyPointsOnStationKeepEveryPointInFrontOrThePriorNormal) 
 }
 
 }  // namespace
-}  // namespace seahold::sim
+}  // namespace seahold::geometry
