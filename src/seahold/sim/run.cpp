@@ -155,8 +155,8 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   Plant plant(sc, *model);
   Sensor sensor(sc);
   Controller controller(sc);
-  const bool planar_law = ctl.scheme == io::Scheme::Cog2D || ctl.scheme == io::Scheme::ImageBased;
-  geometry::PlanarMotionEstimator estimator({.robust = tracked || ctl.estimator == io::Estimator::Ransac, .decompose = !planar_law});
+  geometry::PlanarMotionEstimator estimator({.robust = tracked || ctl.estimator == io::Estimator::Ransac,
+                                             .decompose = controller.needs().decomposition()});
   Rng noise_rng = Rng::stream(sc.seed, "sensor-noise");
   Rng ransac_rng = Rng::stream(sc.seed, "ransac");
 
@@ -228,8 +228,8 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     ControlOutput control;
     const Vec2 position_error = state.eta.head<2>() - sc.eta0.head<2>();
     std::optional<std::string> no_command;  // why the law gave no command
-    if (!controller.needsImage()) {
-      auto cmd = controller.update(obs, nullptr, position_error, plant.velocityW());
+    if (!controller.needs().image()) {
+      auto cmd = controller.update({.obs = obs, .position_error_W = position_error, .velocity_W = plant.velocityW()});
       if (cmd) control = *cmd;
       else no_command = std::string(cmd.message());
       fresh = true;
@@ -254,7 +254,11 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       if (!est) {
         stop = StopEvent{Status::Lost, fmt::format("homography estimation failed at t = {:.1f} s: {}", t, est.message())};
       } else {
-        auto cmd = controller.update(obs, &*est, position_error, plant.velocityW(), af.dstar_factor);
+        auto cmd = controller.update({.obs = obs,
+                                      .est = &*est,
+                                      .position_error_W = position_error,
+                                      .velocity_W = plant.velocityW(),
+                                      .dstar_factor = af.dstar_factor});
         if (!cmd) no_command = std::string(cmd.message());
         if (cmd) {
           control = *cmd;

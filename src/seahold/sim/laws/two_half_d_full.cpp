@@ -1,0 +1,42 @@
+// The 6-d.o.f. proportional 2 1/2 D law (6.19)-(6.21): "2.5d-full".
+#include "seahold/servo/control_law.hpp"
+#include "seahold/servo/task_function.hpp"
+#include "seahold/sim/controller.hpp"
+#include "seahold/sim/laws/law.hpp"
+
+namespace seahold::sim {
+
+namespace {
+
+class FullTwoHalfDLaw final : public ControlLaw {
+ public:
+  explicit FullTwoHalfDLaw(const io::ControlConfig& c)
+      : task_options_{.variant = servo::TaskVariant::thesis, .d_star = c.dstar}, Kp_(c.Kp), lambda_(c.lambda) {}
+
+  core::Result<ControlOutput> update(const LawInputs& in) override {
+    servo::TaskOptions task_options = task_options_;
+    task_options.d_star *= in.dstar_factor;
+    auto task = servo::twoHalfDTask(twoHalfDMeasurement(*in.est), task_options);  // (6.14)
+    if (!task) return core::fail(task.failure(), "task function undefined: " + std::string(task.message()));
+    auto cmd = servo::proportionalLaw(*task, Kp_, lambda_);
+    if (!cmd) return core::fail(cmd.failure(), "6-d.o.f. law undefined: " + std::string(cmd.message()));
+    ControlOutput out;
+    out.e = task->e;
+    out.demand = cmd->nu_r;
+    return out;
+  }
+
+ private:
+  servo::TaskOptions task_options_;
+  Vec6 Kp_;
+  double lambda_;
+};
+
+}  // namespace
+
+void registerTwoHalfDFullLaw(LawRegistry& registry) {
+  registry.add("2.5d-full", {.input = LawInput::DecomposedHomography},
+               [](const io::Scenario& sc) { return std::make_unique<FullTwoHalfDLaw>(sc.control); });
+}
+
+}  // namespace seahold::sim
