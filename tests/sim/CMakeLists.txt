@@ -3,3 +3,6 @@ seahold_test(test_sim_point_sensor SOURCES point_sensor_test.cpp DEPS seahold::s
 seahold_test(test_sim_run SOURCES run_test.cpp DEPS seahold::sim)
 seahold_test(test_sim_faults SOURCES faults_test.cpp DEPS seahold::sim)
 seahold_test(test_sim_controller SOURCES controller_test.cpp DEPS seahold::sim)
+seahold_test(test_sim_timeseries SOURCES timeseries_test.cpp DEPS seahold::sim)
+seahold_test(test_sim_hold_policy SOURCES hold_policy_test.cpp DEPS seahold::sim)
+seahold_test(test_sim_sensor SOURCES sensor_test.cpp DEPS seahold::sim)

@@ -11,13 +11,13 @@
 #include "seahold/io/atomic_file.hpp"
 #include "seahold/io/csv_writer.hpp"
 #include "seahold/io/vehicle_file.hpp"
-#include "seahold/scene/seabed_texture.hpp"
 #include "seahold/sim/camera_video.hpp"
 #include "seahold/sim/controller.hpp"
 #include "seahold/sim/fault_schedule.hpp"
-#include "seahold/sim/image_sensor.hpp"
+#include "seahold/sim/hold_policy.hpp"
 #include "seahold/sim/plant.hpp"
-#include "seahold/sim/point_sensor.hpp"
+#include "seahold/sim/sensor.hpp"
+#include "seahold/sim/timeseries.hpp"
 #include "seahold/vehicle/thrusters.hpp"
 
 namespace seahold::sim {
@@ -26,123 +26,17 @@ namespace {
 
 constexpr double kDivergedDistanceM = 1e3;  // beyond any hold radius: the state is unbounded
 constexpr double kDivergedSpeed = 50.0;     // m/s or rad/s, far beyond ANGUS's thrust
-constexpr double kHoldFilterS = 5.0;        // time constant of the command held without an image (run.hpp)
-
-/// Target points in the desired camera frame, after the slope of (6.30) if any.
-std::vector<Vec3> targetPointsDesired(const io::Scenario& sc) {
-  if (sc.slope_deg == 0.0) return sc.target_points;
-  const Mat3 R = Eigen::AngleAxisd(sc.slope_deg * M_PI / 180.0, Vec3::UnitY()).toRotationMatrix();
-  std::vector<Vec3> out;
-  for (const Vec3& p : sc.target_points) out.push_back(R * Vec3(p.x(), p.y(), 0.0) + Vec3(0, 0, sc.slope_centre_z));
-  return out;
-}
-
-ImageSensorOptions imageSensorOptions(const io::Scenario& sc) {
-  ImageSensorOptions o;
-  o.render.camera = sc.camera;
-  auto& tex = o.render.seabed.texture;
-  tex.type = *scene::seabedTypeFromName(sc.seabed.type);
-  tex.seed = sc.seabed.seed;
-  tex.image_path = sc.seabed.texture_image.string();
-  tex.image_size_m = sc.seabed.texture_size;
-  o.render.seabed.distance_m = sc.seabed.distance;
-  o.render.seabed.slope_rad = sc.seabed.slope_deg * M_PI / 180.0;
-  o.render.lamp.level_percent = sc.seabed.lamp_percent;
-  o.render.sensor.gain_dn *= sc.seabed.exposure_gain;
-  o.render.snow.enabled = sc.seabed.marine_snow;
-  o.sensor_noise = sc.seabed.sensor_noise;
-  o.clear_half_width_m = sc.seabed.clear_half_width;
-  o.tracker.max_features = sc.tracker.features;
-  o.tracker.window = sc.tracker.window;
-  o.tracker.levels = sc.tracker.levels;
-  o.tracker.x84 = sc.tracker.x84;
-  o.tracker.photometric_normalisation = sc.tracker.photometric;
-  return o;
-}
-
-/// The per-period columns of timeseries.csv.
-std::vector<std::string> timeseriesColumns() {
-  return {"t_s",     "x_m",       "y_m",       "z_m",      "roll_rad", "pitch_rad", "yaw_rad", "u_mps",
-          "v_mps",   "w_mps",     "p_radps",   "q_radps",  "r_radps",  "port",      "starboard", "gamma",
-          "alpha",   "e1_x",      "e2_y",      "e3_lnZ",   "e4_thetau_x_rad", "e5_thetau_y_rad",
-          "e6_thetau_z_rad", "n_features", "fault", "fresh_measurement"};
-}
 
 /// Run-folder writers; absent when the run keeps no folder.
 struct RunFolder {
   io::CsvWriter timeseries;
   io::CsvWriter features;
   std::unique_ptr<CameraVideo> video;
+  std::vector<double> row = std::vector<double>(timeseriesColumns().size());
   explicit RunFolder(const std::filesystem::path& dir)
       : timeseries(dir / "timeseries.csv", timeseriesColumns()),
         features(dir / "features.csv", {"t_s", "id", "u_px", "v_px", "u_star_px", "v_star_px", "visible"}) {}
 };
-
-/// The sensor of the scenario: ideal points (ch. 6) or rendered images + tracker (ch. 5, 7).
-class Sensor {
- public:
-  explicit Sensor(const io::Scenario& sc) {
-    if (sc.sensor == io::Sensor::Images) {
-      images_ = std::make_unique<ImageSensor>(imageSensorOptions(sc));
-    } else {
-      const Pose wMd = poseFromEta(sc.eta0);
-      std::vector<Vec3> points_W;
-      for (const Vec3& p_d : targetPointsDesired(sc)) points_W.push_back(wMd * p_d);
-      points_ = std::make_unique<PointSensor>(sc.camera, points_W,
-                                              PointSensorOptions{.bounded = sc.image_bounded,
-                                                                 .margin_px = sc.image_margin_px,
-                                                                 .sigma_pix = sc.noise.sigma_pix,
-                                                                 .noise_depth_m = sc.control.dstar,
-                                                                 .per_point = sc.noise.per_point,
-                                                                 .quantise_px = sc.noise.quantise_px});
-    }
-  }
-  /// A frozen point sensor gives its last correspondences again.
-  const Correspondences& observe(const Pose& wMc, double t, Rng& rng, const ActiveFaults& af) {
-    if (images_) {
-      const FrameFaults ff{.lamp_factor = af.lamp.value_or(1.0),
-                           .snow_factor = af.marine_snow.value_or(0.0),
-                           .occluder_area = af.occluder_area.value_or(0.0),
-                           .occluder_phase = af.occluder_phase,
-                           .frozen = af.frozen_camera};
-      return images_->observe(wMc, t, rng, ff);
-    }
-    if (af.frozen_camera && last_) return *last_;
-    last_ = &points_->observe(wMc, rng);
-    return *last_;
-  }
-  const ImageSensor* images() const { return images_.get(); }
-
- private:
-  std::unique_ptr<PointSensor> points_;
-  std::unique_ptr<ImageSensor> images_;
-  const Correspondences* last_ = nullptr;
-};
-
-/// The correspondences the estimator sees when it believes the intrinsics K_est: every current
-/// and desired pixel re-normalised with K_est (the pixels come from the true camera).
-void recalibrate(Correspondences& obs, const camera::Intrinsics& K_est) {
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    obs.m_star[i] = camera::normalisedFromPixel(K_est, obs.pixel_star[i]);
-    if (obs.visible[i]) obs.m[i] = camera::normalisedFromPixel(K_est, obs.pixel[i]);
-  }
-}
-
-/// True when b repeats a: the same features visible at the same pixels (to 1e-6 px).
-bool sameCorrespondences(const Correspondences& a, const Correspondences& b) {
-  if (a.size() != b.size() || a.num_visible != b.num_visible) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a.visible[i] != b.visible[i]) return false;
-    if (a.visible[i] && (a.pixel[i] - b.pixel[i]).cwiseAbs().maxCoeff() > 1e-6) return false;
-  }
-  return true;
-}
-
-std::string lossDetail(const Sensor& sensor) {
-  if (!sensor.images()) return "";
-  const std::string why = sensor.images()->lastLossReason();
-  return why.empty() ? "" : ", the last lost by " + why;
-}
 
 }  // namespace
 
@@ -184,9 +78,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   const bool check_repeats = tracked || !sc.noise.quantise_px;
   Correspondences previous, calibrated;  // the last observation; a re-normalised copy
   bool have_previous = false, have_desired = false;
-  ControlOutput held;  // the last output from a fresh measurement (zero thrust before the first)
-  Vec4 safe_demand = Vec4::Zero();  // the filtered demand held without a fresh measurement
-  bool have_safe = false;
+  HoldPolicy hold(ctl.Ts);  // the command of a period without a fresh measurement
   const Correspondences none;
 
   for (long k = 0; !stop; ++k) {
@@ -234,11 +126,10 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       else no_command = std::string(cmd.message());
       fresh = true;
     } else if (!fresh) {
-      control = held;
-      control.demand = safe_demand;
+      control = hold.held();
     } else if (obs.num_visible < 4) {
       stop = StopEvent{Status::Lost, fmt::format("fewer than 4 features in view at t = {:.1f} s ({} left{})", t,
-                                                 obs.num_visible, lossDetail(sensor))};
+                                                 obs.num_visible, sensor.lossDetail())};
     } else if (!tracked && !obs.visible[controlled]) {
       stop = StopEvent{Status::Lost, fmt::format("the controlled point left the view at t = {:.1f} s", t)};
     } else {
@@ -262,10 +153,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
         if (!cmd) no_command = std::string(cmd.message());
         if (cmd) {
           control = *cmd;
-          held = control;
-          const double a = 1.0 - std::exp(-ctl.Ts / kHoldFilterS);
-          safe_demand = have_safe ? Vec4(safe_demand + a * (control.demand - safe_demand)) : control.demand;
-          have_safe = true;
+          hold.fresh(control);
         }
       }
     }
@@ -280,15 +168,16 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
                          .integral = control.integral, .U = U});
 
     if (folder) {
-      std::array<double, 26> row{};
-      row[0] = t;
-      for (int i = 0; i < 6; ++i) row[1 + i] = state.eta[i], row[7 + i] = state.nu[i];
-      for (int i = 0; i < 4; ++i) row[13 + i] = U[i];
-      for (int i = 0; i < 6; ++i) row[17 + i] = control.e[i];
-      row[23] = obs.num_visible;
-      row[24] = af.any ? 1 : 0;
-      row[25] = fresh ? 1 : 0;
-      folder->timeseries.row(row);
+      timeseriesValues({.t_s = t,
+                        .eta = state.eta,
+                        .nu = state.nu,
+                        .U = U,
+                        .e = control.e,
+                        .n_features = obs.num_visible,
+                        .fault = af.any,
+                        .fresh_measurement = fresh},
+                       folder->row);
+      folder->timeseries.row(folder->row);
       for (std::size_t i = 0; i < obs.size(); ++i) {
         const std::array<double, 7> f{t, double(i), obs.pixel[i].x(), obs.pixel[i].y(), obs.pixel_star[i].x(),
                                       obs.pixel_star[i].y(), double(obs.visible[i])};

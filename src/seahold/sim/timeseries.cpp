@@ -1,0 +1,52 @@
+#include "seahold/sim/timeseries.hpp"
+
+#include <functional>
+#include <utility>
+
+#include "seahold/core/error.hpp"
+
+namespace seahold::sim {
+
+namespace {
+
+using Getter = std::function<double(const TimeseriesRow&)>;
+
+/// The one column list: a name and the value it records.
+const std::vector<std::pair<std::string, Getter>>& columns() {
+  static const std::vector<std::pair<std::string, Getter>> table = [] {
+    std::vector<std::pair<std::string, Getter>> c;
+    c.emplace_back("t_s", [](const TimeseriesRow& r) { return r.t_s; });
+    const char* eta[] = {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad"};
+    for (int i = 0; i < 6; ++i) c.emplace_back(eta[i], [i](const TimeseriesRow& r) { return r.eta[i]; });
+    const char* nu[] = {"u_mps", "v_mps", "w_mps", "p_radps", "q_radps", "r_radps"};
+    for (int i = 0; i < 6; ++i) c.emplace_back(nu[i], [i](const TimeseriesRow& r) { return r.nu[i]; });
+    const char* U[] = {"port", "starboard", "gamma", "alpha"};
+    for (int i = 0; i < 4; ++i) c.emplace_back(U[i], [i](const TimeseriesRow& r) { return r.U[i]; });
+    const char* e[] = {"e1_x", "e2_y", "e3_lnZ", "e4_thetau_x_rad", "e5_thetau_y_rad", "e6_thetau_z_rad"};
+    for (int i = 0; i < 6; ++i) c.emplace_back(e[i], [i](const TimeseriesRow& r) { return r.e[i]; });
+    c.emplace_back("n_features", [](const TimeseriesRow& r) { return double(r.n_features); });
+    c.emplace_back("fault", [](const TimeseriesRow& r) { return r.fault ? 1.0 : 0.0; });
+    c.emplace_back("fresh_measurement", [](const TimeseriesRow& r) { return r.fresh_measurement ? 1.0 : 0.0; });
+    return c;
+  }();
+  return table;
+}
+
+}  // namespace
+
+const std::vector<std::string>& timeseriesColumns() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, get] : columns()) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+
+void timeseriesValues(const TimeseriesRow& row, std::span<double> out) {
+  const auto& c = columns();
+  SEAHOLD_CHECK(out.size() == c.size(), "timeseriesValues: the span must have one entry per column");
+  for (std::size_t i = 0; i < c.size(); ++i) out[i] = c[i].second(row);
+}
+
+}  // namespace seahold::sim

@@ -1,0 +1,28 @@
+#pragma once
+// The per-period row of timeseries.csv (run.hpp): one typed struct and one column table, so the
+// header and the values cannot disagree.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "seahold/core/types.hpp"
+
+namespace seahold::sim {
+
+struct TimeseriesRow {
+  double t_s = 0.0;
+  Vec6 eta = Vec6::Zero();  ///< x y z (m), roll pitch yaw (rad), Earth frame
+  Vec6 nu = Vec6::Zero();   ///< u v w (m/s), p q r (rad/s), body frame
+  Vec4 U = Vec4::Zero();    ///< port, starboard, gamma, alpha: the thrusters acting over the period
+  Vec6 e = Vec6::Zero();    ///< the task function
+  int n_features = 0;       ///< features in view
+  bool fault = false;       ///< a fault of the scenario was active
+  bool fresh_measurement = false;  ///< a new measurement reached the law
+};
+
+/// The column names, units in the names, in file order.
+const std::vector<std::string>& timeseriesColumns();
+/// The row's values in the order of timeseriesColumns(); out.size() must equal it (checked).
+void timeseriesValues(const TimeseriesRow& row, std::span<double> out);
+
+}  // namespace seahold::sim
