@@ -5,4 +5,4 @@ seahold_test(test_geometry_robust_homography SOURCES robust_homography_test.cpp 
 seahold_test(test_geometry_fundamental SOURCES fundamental_test.cpp DEPS seahold::geometry seahold::camera ${OpenCV_LIBS})
 seahold_test(test_geometry_hartley SOURCES hartley_test.cpp DEPS seahold::geometry)
 seahold_test(test_geometry_null_vector SOURCES null_vector_test.cpp DEPS seahold::geometry)
-seahold_test(test_geometry_planar_motion_estimator SOURCES planar_motion_estimator_test.cpp DEPS seahold::geometry)
+seahold_test(test_geometry_planar_motion_estimator SOURCES planar_motion_estimator_test.cpp DEPS seahold::geometry ${OpenCV_LIBS})

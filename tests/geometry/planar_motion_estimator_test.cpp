@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/calib3d.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -48,6 +51,53 @@ TEST(PlanarMotionEstimator, RecoversTheMotionAndTheDepthRatioOfExactPoints) {
   const double Z_ratio = (R * md + t * n.dot(md))(2);  // Z_c / Z_d
   EXPECT_NEAR(r->Z_ratio, Z_ratio, 1e-9);
   EXPECT_NEAR(r->det_H, (R + t * n.transpose()).determinant(), 1e-9);
+}
+
+TEST(PlanarMotionEstimator, AgreesWithOpenCvOnNoisyPoints) {
+  // OpenCV as the oracle: cv::findHomography (least squares on all points) for H, and
+  // cv::decomposeHomographyMat (same convention, H = R + t n^T) for the motion: the estimate
+  // must be one of OpenCV's solutions of OpenCV's own H, to the difference of the two fits.
+  Rng rng(42);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Vec3 n = Vec3(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), 1.0).normalized();
+    const Mat3 R = rotationFromThetaU(Vec3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.3, 0.3)));
+    const Vec3 t(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.1, 0.1));
+    const auto m_d = grid(0.3, 5);
+    auto m_c = transfer(R, t, n, m_d);
+    for (Vec2& m : m_c) m += Vec2(rng.normal(0.0, 1e-4), rng.normal(0.0, 1e-4));
+    PlanarMotionEstimator est({.n_star = n});
+    const auto r = est.estimate(m_d, m_c, m_d[12], m_c[12], rng);
+    ASSERT_TRUE(r) << trial << ": " << r.message();
+
+    std::vector<cv::Point2d> src, dst;
+    for (std::size_t i = 0; i < m_d.size(); ++i) src.emplace_back(m_d[i].x(), m_d[i].y()), dst.emplace_back(m_c[i].x(), m_c[i].y());
+    const cv::Mat Hcv = cv::findHomography(src, dst, 0);
+    ASSERT_FALSE(Hcv.empty());
+    Mat3 H_cv;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) H_cv(a, b) = Hcv.at<double>(a, b);
+    const Mat3 H_ours = r->H / r->H.norm() * (H_cv(2, 2) > 0 == r->H(2, 2) > 0 ? 1.0 : -1.0);
+    // Two consistent fits of the same noisy points (Hartley-normalised DLT; OpenCV's least
+    // squares with refinement) each err by about sigma / (sqrt(N) r) = 1e-4 / (5 x 0.24) ~ 1e-4
+    // in H; they differ by less.
+    EXPECT_LT((H_ours - H_cv / H_cv.norm()).norm(), 1e-4) << trial;
+
+    std::vector<cv::Mat> Rs, ts, ns;
+    cv::decomposeHomographyMat(Hcv, cv::Mat::eye(3, 3, CV_64F), Rs, ts, ns);
+    double best = 1e9;
+    for (std::size_t k = 0; k < Rs.size(); ++k) {
+      Mat3 Rk;
+      Vec3 nk;
+      for (int a = 0; a < 3; ++a) {
+        nk(a) = ns[k].at<double>(a);
+        for (int b = 0; b < 3; ++b) Rk(a, b) = Rs[k].at<double>(a, b);
+      }
+      best = std::min(best, (Rk - r->motion.cRd).norm() + (nk - r->motion.n_d).norm());
+    }
+    EXPECT_LT(best, 1e-3) << trial;
+    // And the truth, to the noise.
+    EXPECT_LT((r->motion.cRd - R).norm(), 1e-2) << trial;
+  }
 }
 
 TEST(PlanarMotionEstimator, FailsWhenEveryDecompositionPutsAPointBehindACamera) {
