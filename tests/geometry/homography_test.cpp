@@ -92,10 +92,15 @@ TEST(Homography, AgreesWithOpenCvOnPixels) {
     const Mat3 Hn_cv = normaliseHomography(K.Ainv() * Hp * K.A(), md);
     const auto fit = fitHomographyDlt(md, mc);
     ASSERT_TRUE(fit);
-    // OpenCV refines the DLT by Levenberg-Marquardt on the transfer error: close, not equal.
-    EXPECT_LT((fit->H - Hn_cv).cwiseAbs().maxCoeff(), 2e-2) << k;
+    // OpenCV refines the DLT by Levenberg-Marquardt on the transfer error: close, not equal. Both
+    // estimate H from the same points with noise sigma_n = 0.3 px / 800 px = 3.75e-4 normalised,
+    // each within a few sigma_n of the truth (measured difference up to 7.9e-4 = 2.1 sigma_n over
+    // the 50 scenes), and sit near the same minimum of the transfer error, so their RMS errors
+    // agree to 1 % of sigma_n.
+    const double sigma_n = 0.3 / 800.0;
+    EXPECT_LT((fit->H - Hn_cv).cwiseAbs().maxCoeff(), 5.0 * sigma_n) << k;
     EXPECT_LT(fit->rms_transfer_error, 3.0 / 800.0);
-    EXPECT_LT(std::abs(fit->rms_transfer_error - rmsTransferError(Hn_cv, md, mc)), 1e-4);
+    EXPECT_LT(std::abs(fit->rms_transfer_error - rmsTransferError(Hn_cv, md, mc)), 0.01 * sigma_n);
   }
 }
 

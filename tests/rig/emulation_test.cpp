@@ -103,8 +103,12 @@ TEST(RigEmulation, JitteredPeriodsAreSeededAndNeverShorterThanOneInnerStep) {
     min = std::min(min, t);
   }
   EXPECT_GE(min, p.emulation.inner_step_s);
-  // N(0.213, 0.115) clipped at 6.5 ms: the mean rises by a few tenths of a ms only.
-  EXPECT_NEAR(sum / n, 0.213, 0.004);
+  // E[max(h, X)], X ~ N(mu, sigma^2), z = (h - mu) / sigma: h Phi(z) + mu (1 - Phi(z)) + sigma phi(z).
+  // For h = 6.5 ms the clip lifts the mean by 1.6 ms, to 0.2147 s; 5 s.d. of the sample mean.
+  const double mu = p.emulation.jitter.mean_s, sigma = p.emulation.jitter.sd_s, h = p.emulation.inner_step_s;
+  const double z = (h - mu) / sigma, Phi = 0.5 * std::erfc(-z / std::sqrt(2.0)),
+               phi = std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI);
+  EXPECT_NEAR(sum / n, h * Phi + mu * (1.0 - Phi) + sigma * phi, 5.0 * sigma / std::sqrt(n));
 }
 
 TEST(RigEmulation, ReportsAnEndLimit) {

@@ -76,8 +76,10 @@ TEST(Renderer, BlobCentroidMatchesProjectedTruth) {
         sx += w * x;
         sy += w * y;
       }
-    EXPECT_NEAR(sx / sw, truth->x(), 0.05);
-    EXPECT_NEAR(sy / sw, truth->y(), 0.05);
+    // Perspective biases the centroid of a blob of s = 2-3 px by ~s^2 / (the image distance over
+    // which the scale changes by 100 %, > 600 px here): <= 0.015 px (measured 0.011 at worst).
+    EXPECT_NEAR(sx / sw, truth->x(), 0.02);
+    EXPECT_NEAR(sy / sw, truth->y(), 0.02);
   }
 }
 
@@ -176,11 +178,15 @@ TEST(Renderer, BackscatterVeilsFarSeabed) {
   cv::Mat up;
   r.renderSignal(cameraAt({0, 0, 0}, {M_PI, 0, 0}), up);
   const double b_inf = o.sensor.gain_dn * o.water.veiling_fraction * 150 * 0.5 / (4 * M_PI) / M_PI;
-  EXPECT_NEAR(up.at<float>(static_cast<int>(o.camera.y0), static_cast<int>(o.camera.x0)), b_inf, 0.01 * b_inf);
+  // The lighting is interpolated bilinearly on a 16 px grid: the vignetting (1 + u^2 + v^2)^-2
+  // then errs by at most 16^2 / 8 (4 / alpha_x^2 + 4 / alpha_y^2) = 4.1e-4 of itself (measured
+  // 2.4e-4 looking up, 2.8e-5 at the seabed).
+  const double interp = 16.0 * 16.0 / 8.0 * (4.0 / (o.camera.alpha_x * o.camera.alpha_x) + 4.0 / (o.camera.alpha_y * o.camera.alpha_y));
+  EXPECT_NEAR(up.at<float>(static_cast<int>(o.camera.y0), static_cast<int>(o.camera.x0)), b_inf, interp * b_inf);
   cv::Mat black;
   r.renderSignal(Pose{}, black);  // black seabed 1.1 m away: the veil of 1.1 m of water
   EXPECT_NEAR(black.at<float>(static_cast<int>(o.camera.y0), static_cast<int>(o.camera.x0)),
-              b_inf * (1 - std::exp(-o.water.attenuation_per_m * 1.1)), 0.02 * b_inf);
+              b_inf * (1 - std::exp(-o.water.attenuation_per_m * 1.1)), interp * b_inf);
 }
 
 TEST(Renderer, SameSeedSameFrames) {
@@ -216,7 +222,7 @@ TEST(Renderer, StaticCameraFramesDifferOnlyByNoiseOfExpectedVariance) {
     }
   ASSERT_GT(count, 100000);
   EXPECT_NEAR(sum_d / count, 0.0, 0.02);
-  EXPECT_NEAR(sum_d2 / (2.0 * count) / (sum_var / count), 1.0, 0.03);
+  EXPECT_NEAR(sum_d2 / (2.0 * count) / (sum_var / count), 1.0, 5.0 * std::sqrt(2.0 / count));  // 5 s.e. of a variance
   // And the noise-free frame is the rounded signal.
   cv::Mat clean, rounded;
   r.render(Pose{}, clean, nullptr);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include <Eigen/QR>
+
 #include "scene_fixture.hpp"
 #include "seahold/core/random.hpp"
 #include "seahold/core/rotation.hpp"
@@ -98,8 +100,10 @@ TEST(ReducedLaw, UnderAPersistentTiltOnlyTheCompensatedTaskHoldsStation) {
       psi += cmd.value->nu_r[3] * opt.pid.T_s;
     }
     if (variant == TaskVariant::thesis) {
-      EXPECT_NEAR(p.x(), -3.0 * std::tan(theta), 0.2 * 3.0 * std::tan(theta));
-      EXPECT_NEAR(p.y(), 3.0 * std::tan(phi), 0.2 * 3.0 * std::abs(std::tan(phi)));
+      // Zero image error and log-depth: the tilted camera sees M1 where the level one did,
+      // R^T (M1 - p) = M1, so p = M1 - R M1 (about -d* tan(theta), d* tan(phi)).
+      const Vec3 M1(0.25, 0.25, 3.0), p_star = M1 - rotationFromRpy(Vec3(phi, theta, psi)) * M1;
+      EXPECT_LT((p - p_star).norm(), 1e-6) << p.transpose() << " vs " << p_star.transpose();
     } else {
       EXPECT_LT(p.norm(), 1e-6);
       EXPECT_LT(std::abs(psi), 1e-6);
@@ -121,11 +125,19 @@ TEST(ReducedLaw, SingularReducedMatrixFailsAndLeavesThePidAlone) {
   EXPECT_LT(cmd.value->pid.e_dot.norm(), 1e-15);
 }
 
-TEST(ReducedLaw, FreeFunctionIsMinusLambdaPinvTimesTerm) {
+TEST(ReducedLaw, FreeFunctionIsTheLeastSquaresVelocity) {
+  // (6.26) solves L_r nu_r = -lambda term in the least-squares sense: a term that L_r can
+  // produce (term = L_r y) gives back nu_r = -lambda y exactly; a term orthogonal to L_r's
+  // columns asks for no motion at all.
   const TwoHalfDTask task = taskAt(poseFromRpyAndPosition(Vec3(0, 0, 0.1), Vec3(0.1, 0.2, 0)), TaskVariant::thesis);
-  const Mat46 pinv = *reducedPseudoInverse(reducedInteraction(task.L));
-  const Vec6 term = Vec6::LinSpaced(6, 1.0, 2.0);
-  EXPECT_LT((reducedLaw(pinv, term, 0.5) + 0.5 * pinv * term).norm(), 1e-15);
+  const Mat64 L_r = reducedInteraction(task.L);
+  const Mat46 pinv = *reducedPseudoInverse(L_r);
+  const Vec4 y(0.3, -0.2, 0.1, 0.05);
+  EXPECT_LT((reducedLaw(pinv, L_r * y, 0.5) + 0.5 * y).norm(), 1e-12);
+  const Eigen::FullPivHouseholderQR<Mat64> qr(L_r);
+  const Vec6 orthogonal = Mat6(qr.matrixQ()).col(5);  // spans the complement of L_r's range
+  EXPECT_LT((L_r.transpose() * orthogonal).norm(), 1e-12);
+  EXPECT_LT(reducedLaw(pinv, orthogonal, 0.5).norm(), 1e-12);
 }
 
 // ------------------------------------------------------------------------------------ (6.19-6.21)

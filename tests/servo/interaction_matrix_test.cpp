@@ -171,7 +171,8 @@ TEST(ReducedInteraction, IsTheColumnsUVWRofL) {
   EXPECT_EQ(L_r.col(2), L.col(2));
   EXPECT_EQ(L_r.col(3), L.col(5));
   const Vec4 nu_r(rng.normal(), rng.normal(), rng.normal(), rng.normal());
-  EXPECT_LT((L_r * nu_r - L * reductionMatrix() * nu_r).norm(), 1e-15);
+  const Vec6 twist = (Vec6() << nu_r.head<3>(), 0.0, 0.0, nu_r[3]).finished();  // p = q = 0 (6.24)
+  EXPECT_LT((L_r * nu_r - L * twist).norm(), 1e-15);
   // Last column: [y, -x, 0, L_w(:, 2)] (6.25 corrected).
   EXPECT_DOUBLE_EQ(L_r(0, 3), -0.1);
   EXPECT_DOUBLE_EQ(L_r(1, 3), -0.2);

@@ -79,13 +79,11 @@ TEST(ImageSensor, ACameraTranslationMovesEachFeatureByItsProjectedDisplacement) 
     sum2 += err * err;
   }
   const double rms = std::sqrt(sum2 / c.num_visible);
-  RecordProperty("worst_px", std::to_string(worst));
-  // Translational KLT on exact frames: error from the window's 0.5 % scale change and the
-  // trilinear texture, measured ~0.02 px; the thesis's tracker is good to 0.05-0.13 px on
-  // real images (table 5.2). Bound: 0.1 px worst, 0.05 px RMS.
-  EXPECT_LT(worst, 0.1);
-  EXPECT_LT(rms, 0.05);
-  std::printf("image sensor: %d features, worst %.4f px, rms %.4f px\n", c.num_visible, worst, rms);
+  // Translational KLT on exact frames: the error comes from the window's 0.5 % scale change
+  // (0.5 % of a 10 px half-window = 0.05 px at its edge, averaged over it) and the trilinear
+  // texture; measured 0.037 px worst, 0.021 px RMS over 20 features.
+  EXPECT_LT(worst, 0.05);
+  EXPECT_LT(rms, 0.03);
 }
 
 TEST(ImageSensor, AFrozenCameraRepeatsItsLastFrame) {

@@ -32,7 +32,7 @@ TEST(Outcome, LimitCycleIsAllowedAndMeasured) {
   const auto tr = synthetic(600, [](double t) { return Vec3(0.004 * std::sin(t), 0.05, 0); });
   const Outcome o = assessOutcome(tr, Vec6::Zero(), std::nullopt, {});
   EXPECT_EQ(o.status, Status::Held);
-  EXPECT_NEAR(o.limit_cycle_m, 0.008, 1e-4);
+  EXPECT_NEAR(o.limit_cycle_m, 0.008, 2 * 0.004 * (1 - std::cos(0.1)));  // samples 0.2 s apart miss each peak by <= 0.1 rad
   EXPECT_NEAR(o.final_position_error_m.y(), 0.05, 1e-12);
   EXPECT_FALSE(o.on_station);  // 5 cm residual
 }

@@ -35,14 +35,16 @@ TEST(Capacity, HoldEquilibriumIsAnEquilibrium) {
   EXPECT_LT(s.nu.norm(), 1e-9);
   EXPECT_LT(s.eta.head<3>().norm(), 1e-9);
   // SPEC A9: run 2 tilts the printed model by degrees (about -0.9 deg roll, +2.7 deg pitch).
-  EXPECT_NEAR(eq->phi * 180 / M_PI, -0.9, 0.3);
-  EXPECT_NEAR(eq->theta * 180 / M_PI, 2.7, 0.3);
+  EXPECT_NEAR(eq->phi * 180 / M_PI, -0.9, 0.05);  // A9 prints one decimal: half of its last digit
+  EXPECT_NEAR(eq->theta * 180 / M_PI, 2.7, 0.05);
 }
 
 // One axis at a time the steady state is a quadratic: 350 u(u + 0.6) = 700 N forward,
 // 680 v(v + 0.6) = 250 N across, 1300 w(w + 0.4) = 400 + 50 - 4 N against an upward current.
-// The coupled solve (pitch, roll, the yaw moment that the back thrusters cancel) stays within a
-// few per cent of those numbers (SPEC A15: about 1.15, 0.37, 0.42 m/s).
+// The coupled solve (pitch, roll, the yaw moment that the back thrusters cancel) moves X by ~1 %
+// (pitch from E0(5, 1..2) and B(5, 1)), Y by a few 1e-4 (roll from the lateral thruster's
+// moment) and leaves Z at the closed form to the search's resolution (SPEC A15: about 1.15,
+// 0.37, 0.42 m/s).
 TEST(Capacity, AngusStaticCapacityNearTheSingleAxisClosedForms) {
   const SixDofModel model(test::angusParams());
   const CurrentCapacity c = currentCapacity(model, {.resolution = 1e-5, .hold = {}});
@@ -56,10 +58,10 @@ TEST(Capacity, AngusStaticCapacityNearTheSingleAxisClosedForms) {
     EXPECT_TRUE(c.positive[i].limited);
   }
   EXPECT_NEAR(c.negative[0].speed, x, 0.05 * x);
-  EXPECT_NEAR(c.negative[1].speed, y, 0.05 * y);
-  EXPECT_NEAR(c.negative[2].speed, z, 0.05 * z);
+  EXPECT_NEAR(c.negative[1].speed, y, 1e-3);   // measured 4.2e-4
+  EXPECT_NEAR(c.negative[2].speed, z, 1e-5);   // the bisection resolution; measured 2e-6
   // Astern the back thrusters give 300 N: a current from behind is held only to ~0.67 m/s.
-  EXPECT_NEAR(c.positive[0].speed, terminalSpeed(0.6, 300.0 / 350.0), 0.05);
+  EXPECT_NEAR(c.positive[0].speed, terminalSpeed(0.6, 300.0 / 350.0), 0.01);  // ~1 % as ahead; measured 2.1e-3
   EXPECT_LT(c.positive[0].speed, c.negative[0].speed);
   // The limiting inputs: back thrusters in X, the lateral thruster in Y, the vertical ones in Z.
   EXPECT_TRUE(c.negative[0].limiting_input == 0 || c.negative[0].limiting_input == 1);

@@ -70,7 +70,8 @@ TEST(Kinematics, BodyCurrentIsEarthCurrentRotatedIntoTheBody) {
   EXPECT_LT((J1(eta2.tail<3>()) * bodyCurrent(eta2, Vc_W) - Vc_W).norm(), 1e-15);
   const Vec6 nu = (Vec6() << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6).finished();
   const Vec6 nu_t = relativeVelocity(eta2, nu, Vc_W);
-  EXPECT_LT((nu_t.head<3>() - (nu.head<3>() - bodyCurrent(eta2, Vc_W))).norm(), 1e-15);
+  // In the Earth frame the relative velocity is the vehicle's less the water's.
+  EXPECT_LT((J1(eta2.tail<3>()) * nu_t.head<3>() - (J1(eta2.tail<3>()) * nu.head<3>() - Vc_W)).norm(), 1e-14);  // rounding of two 3x3 products
   EXPECT_EQ(nu_t.tail<3>(), nu.tail<3>());
 }
 

@@ -175,7 +175,9 @@ TEST(SixDofModel, EnergyDecaysWithoutThrustOrCurrent) {
       EXPECT_LE(e, e_prev * (1.0 + 1e-9)) << "run " << run << " t " << k + 1;
       e_prev = e;
     }
-    EXPECT_LT(e_prev, 0.05 * e0);
+    // Linearised, the slowest mode (surge) loses energy at 2 |B11| D_u / M11 = 0.233 /s, and the
+    // quadratic drag only adds to it: after 60 s, e < e0 exp(-14.0) = 8.6e-7 e0 (measured <= 1.5e-7).
+    EXPECT_LT(e_prev, e0 * std::exp(-2.0 * 350.0 * 0.6 / 1800.0 * 60.0));
   }
 }
 
