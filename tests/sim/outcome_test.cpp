@@ -67,7 +67,7 @@ TEST(Outcome, LimitCycleWithinTheLimitIsHeldAndMeasured) {
   const auto tr = synthetic(600, [](double t) { return Vec3(0.004 * std::sin(t), 0.05, 0); });
   const Outcome o = assessOutcome(tr, Vec6::Zero(), std::nullopt, {});
   EXPECT_EQ(o.status, Status::Held) << o.stop_reason;
-  EXPECT_NEAR(o.limit_cycle_m, 0.008, 1e-4);
+  EXPECT_NEAR(o.limit_cycle_m, 0.008, 4e-5);  // 2 x 0.004 x (1 - cos 0.1): the sampled peak
   ASSERT_TRUE(o.final_position_error_m);
   EXPECT_NEAR(o.final_position_error_m->y(), 0.05, 1e-12);
   EXPECT_FALSE(o.on_station);  // 5 cm residual
