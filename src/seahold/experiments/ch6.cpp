@@ -153,7 +153,8 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
 
   // (b) runs 1-3, thesis scheme and tilt-compensated variant.
   md += "### T7: runs 1-3 (R6.3 b)\n\n";
-  md += "Residuals are the mean over the last 100 s, minus the start; tilt is the equilibrium roll/pitch.\n\n";
+  md += "Residuals are the mean over the last 100 s, minus the start; tilt is the equilibrium roll/pitch; a "
+        "lost run has neither settling nor residual (`-`).\n\n";
   md += "| run | current (m/s) | scheme | status | settling | limit cycle | residual x, y, z | roll, pitch | d* tan(tilt) x, y |\n";
   md += "|---|---|---|---|---|---|---|---|---|\n";
   const char* currents[] = {"(-0.2, -0.1, -0.1)", "(-0.6, -0.2, -0.2)", "(-0.9, -0.3, -0.3)"};
@@ -170,7 +171,8 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
         offset = mm(-3.0 * std::tan(pitch)) + ", " + mm(3.0 * std::tan(roll));
       }
       md += fmt::format("| {} | {} | {} | {} | {} | {:.1f} mm | {}, {}, {} | {} | {} |\n", run, currents[run - 1],
-                        scheme, sim::toString(o.status), seconds(o.settling_time_s), o.limit_cycle_m * 1e3,
+                        scheme, sim::toString(o.status), o.final_position_error_m ? seconds(o.settling_time_s) : "-",
+                        o.limit_cycle_m * 1e3,
                         mm(o.final_position_error_m, 0), mm(o.final_position_error_m, 1),
                         mm(o.final_position_error_m, 2), tilt, offset);
       brief += fmt::format("run {} {}: {}\n", run, scheme, sim::toString(o.status));
