@@ -12,7 +12,7 @@
 //  lost         the target left the view, fewer than 4 features remained, the vehicle was carried
 //               beyond the hold radius, or it was still drifting at the end.
 //  diverged     non-finite or unbounded state.
-//  interrupted  the user stopped the run (SIGINT / SIGTERM); the figures cover what ran.
+//  interrupted  the user stopped the run (SIGINT / SIGTERM); excursion and features cover what ran.
 //
 // Settling time: the start of the final stretch in which the position stays within 1 cm (norm)
 // of its mean over the final window, counted only if that stretch lasts at least settle_dwell
@@ -105,8 +105,8 @@ std::optional<double> settlingTime(const Trajectory& traj, const Vec3& reference
 ///    last sample outside the band lies in the head or the final window (a transient at the
 ///    start, in any run length), and otherwise the start of the bucket after the last bucket
 ///    outside: never earlier than the exact value, and later by at most one bucket along one
-///    axis; in norm the box's corner may overstate a bucket's farthest sample (by up to half the
-///    box's diagonal), so a trajectory lingering near the band's edge may settle later still.
+///    axis; in norm the box's corner may overstate a bucket's farthest sample (by up to the box's
+///    diagonal), so a trajectory lingering near the band's edge may settle later still.
 /// Memory: at most 72 bytes x (exact_head + max_buckets) (2.4 MB) plus the final window.
 class OutcomeAccumulator {
  public:
