@@ -198,7 +198,8 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       }
     }
     const double T = plant.nextPeriod(af.jitter);
-    if (stop || t + T > sc.duration + 1e-9) break;
+    // t is a sum of periods: allow its rounding (about n x eps x t, 1e-6 s after 10 h at 0.2 s).
+    if (stop || t + T > sc.duration * (1.0 + 1e-9) + 1e-9) break;
 
     // Plant: one control period under the held thrust.
     if (auto failure = plant.advance(U, sc.current_W, T)) {
