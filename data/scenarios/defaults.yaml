@@ -67,6 +67,8 @@ duration: 600.0              # simulated seconds
 integration_step: 0.02       # RK4 step, s: |lambda h| < 0.06 for ANGUS (vehicle/propagator.hpp); run 2 agrees with 5 ms to 0.1 mm
 hold_radius: 2.0             # beyond this distance from the start the vehicle is lost (A4), m
 settle_window: 100.0         # the final window over which "held" is judged (A4), s
+settle_dwell: 30.0           # a settling time counts only if the position then stays in the band this long, s
+max_limit_cycle: 0.10        # peak-to-peak motion (any axis, final window) above this is "oscillating", m
 seed: 1
 faults: []                   # faults injected into the loop, each {type, start (s), duration (s), severity},
                              # active for start <= t < start + duration; severity by type (default 1):

@@ -84,6 +84,17 @@ TEST(Scenario, WrongTypesNaNAndNegativePeriodAreRefused) {
   EXPECT_EQ(refusal("control:\n  Kd: [1, 1, 1, 0, 0, -3]\n").key(), "control.Kd");
 }
 
+TEST(Scenario, SettleDwellAndLimitCycleArePositiveSeconds) {
+  const Scenario sc = loadScenario({});
+  EXPECT_DOUBLE_EQ(sc.settle_dwell, 30.0);
+  EXPECT_DOUBLE_EQ(sc.max_limit_cycle, 0.10);
+  EXPECT_DOUBLE_EQ(loadScenario({.sets = {"settle_dwell=12", "max_limit_cycle=0.5"}}).settle_dwell, 12.0);
+  EXPECT_EQ(refusal("settle_dwell: 0\n").key(), "settle_dwell");
+  EXPECT_EQ(refusal("settle_dwell: .inf\n").key(), "settle_dwell");
+  EXPECT_EQ(refusal("max_limit_cycle: -0.1\n").key(), "max_limit_cycle");
+  EXPECT_EQ(refusal("max_limit_cycle: .nan\n").key(), "max_limit_cycle");
+}
+
 TEST(Scenario, TooFewTargetPointsAreRefused) {
   const InputError e = refusal("target:\n  points: [[0, 0, 3], [1, 0, 3], [0, 1, 3]]\n");
   EXPECT_EQ(e.key(), "target.points");

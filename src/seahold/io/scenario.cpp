@@ -396,6 +396,8 @@ Scenario loadScenario(const ScenarioRequest& request) {
   if (sc.duration / c.Ts > 1e8) r.fail("duration", std::to_string(sc.duration), "at most 1e8 control periods");
   sc.hold_radius = r.positive("hold_radius");
   sc.settle_window = r.positive("settle_window");
+  sc.settle_dwell = r.positive("settle_dwell");
+  sc.max_limit_cycle = r.positive("max_limit_cycle");
   sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1L << 53)));
   sc.faults = parseFaults(r);
 

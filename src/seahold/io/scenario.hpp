@@ -135,6 +135,8 @@ struct Scenario {
   double integration_step = 0.01;
   double hold_radius = 2.0;
   double settle_window = 100.0;
+  double settle_dwell = 30.0;      ///< s in the band after the settling time for it to count
+  double max_limit_cycle = 0.10;   ///< m peak to peak over the final window: above it, "oscillating"
   std::uint64_t seed = 1;
   std::vector<Fault> faults;  ///< in file order
 
