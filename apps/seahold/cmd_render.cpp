@@ -69,7 +69,16 @@ void registerRenderCommand(CLI::App& app) {
   cmd->add_option("SCENARIO", *scenario, "render scenario (YAML: seabed, lamp, water, sensor, marine_snow, trajectory)")
       ->required();
   cmd->add_option("--out", *out, "output folder for frame_NNNN.png and truth.csv")->required();
-  cmd->callback([scenario, out] { renderScenario(*scenario, *out); });
+  cmd->callback([scenario, out] {
+    // OpenCV's assertions and allocation failures on this input are input errors, not bugs.
+    try {
+      renderScenario(*scenario, *out);
+    } catch (const cv::Exception& e) {
+      throw InputError(*scenario, "", e.msg, "a scenario OpenCV can render");
+    } catch (const std::bad_alloc&) {
+      throw InputError(*scenario, "", "out of memory", "smaller images or textures");
+    }
+  });
 }
 
 }  // namespace seahold::app

@@ -11,6 +11,7 @@
 //   overlay.mp4  the frames with tracked features (green), their desired positions (blue) and
 //                lost features (red)
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -23,9 +24,11 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <spdlog/spdlog.h>
-#include <yaml-cpp/yaml.h>
+#include <sys/stat.h>
 
 #include "commands.hpp"
+#include "seahold/io/camera_file.hpp"
+#include "seahold/io/image_file.hpp"
 #include "seahold/camera/pinhole.hpp"
 #include "seahold/core/error.hpp"
 #include "seahold/core/random.hpp"
@@ -51,39 +54,76 @@ struct TrackArgs {
   std::string x84 = "on";
   std::string camera_file;
   bool photometric = false;
+  double max_mpixel = 64.0;  ///< larger frames are refused from their headers
 };
 
 /// Frames of a video file or of a folder of images, converted to 8-bit grey.
 class FrameSource {
  public:
-  explicit FrameSource(const fs::path& input) : input_(input) {
-    std::error_code ec;
-    if (!fs::exists(input, ec)) throw InputError(input.string(), "INPUT", input.string(), "an existing video file or folder of images");
-    if (fs::is_directory(input, ec)) {
-      for (const auto& entry : fs::directory_iterator(input)) {
-        if (entry.is_regular_file() && entry.file_size() > 0 && cv::haveImageReader(entry.path().string())) {
-          files_.push_back(entry.path());
+  FrameSource(const fs::path& input, std::uint64_t max_pixels) : input_(input) {
+    // stat, not open: a FIFO or a device is refused without blocking on it.
+    struct stat st {};
+    if (::stat(input.c_str(), &st) != 0) {
+      if (errno == ELOOP) throw InputError(input.string(), "INPUT", "a symbolic link loop", "a video file or folder of images");
+      throw InputError(input.string(), "INPUT", input.string(), "an existing video file or folder of images");
+    }
+    if (S_ISDIR(st.st_mode)) {
+      std::error_code ec;
+      for (fs::directory_iterator it(input, ec), end; !ec && it != end; it.increment(ec)) {
+        std::error_code entry_ec;
+        if (it->is_regular_file(entry_ec) && it->file_size(entry_ec) > 0 && !entry_ec &&
+            cv::haveImageReader(it->path().string())) {
+          files_.push_back(it->path());
         }
       }
+      if (ec) throw InputError(input.string(), "INPUT", ec.message(), "a readable folder of images");
       std::sort(files_.begin(), files_.end());
       if (files_.empty()) throw InputError(input.string(), "INPUT", input.string(), "a folder holding images OpenCV can read");
+      // Every header before any decoding: a frame that claims too many pixels is refused up front.
+      for (const auto& f : files_) io::checkImageFile(f, "INPUT", max_pixels);
       return;
     }
-    if (fs::file_size(input, ec) == 0) throw InputError(input.string(), "INPUT", "a zero-length file", "a video file or an image");
+    if (!S_ISREG(st.st_mode)) throw InputError(input.string(), "INPUT", "not a regular file", "a video file or folder of images");
+    if (st.st_size == 0) throw InputError(input.string(), "INPUT", "a zero-length file", "a video file or an image");
     if (cv::haveImageReader(input.string())) {
+      io::checkImageFile(input, "INPUT", max_pixels);
       files_.push_back(input);
       return;
     }
     if (!video_.open(input.string()) || !video_.isOpened()) {
       throw InputError(input.string(), "INPUT", input.string(), "a video file or an image OpenCV can read");
     }
+    const double w = video_.get(cv::CAP_PROP_FRAME_WIDTH), h = video_.get(cv::CAP_PROP_FRAME_HEIGHT);
+    if (!(w * h <= static_cast<double>(max_pixels)))
+      throw InputError(input.string(), "INPUT", fmt::format("{} x {} px frames", w, h),
+                       fmt::format("frames of at most {} pixels (--max-mpixel)", max_pixels));
     announced_ = static_cast<int>(video_.get(cv::CAP_PROP_FRAME_COUNT));
     const double fps = video_.get(cv::CAP_PROP_FPS);
     if (fps > 0.0 && std::isfinite(fps)) fps_ = fps;
   }
 
-  /// The next frame, or nullopt at the end; `end_` then says why if it ended abnormally.
+  /// The next frame, or nullopt at the end; `end_` then says why if it ended abnormally. A
+  /// frame the decoder throws on (OpenCV's assertions, no memory) ends the sequence there.
   std::optional<cv::Mat> next() {
+    try {
+      return decodeNext();
+    } catch (const cv::Exception& e) {
+      end_ = fmt::format("{} could not be decoded ({})", frameName(index_), e.msg);
+    } catch (const std::bad_alloc&) {
+      end_ = fmt::format("{} could not be decoded (out of memory)", frameName(index_));
+    }
+    return std::nullopt;
+  }
+
+  double fps() const { return fps_; }
+  const std::string& end() const { return end_; }
+  std::string frameName(int i) const {
+    return files_.empty() || i >= static_cast<int>(files_.size()) ? fmt::format("frame {}", i)
+                                                                  : files_[static_cast<std::size_t>(i)].filename().string();
+  }
+
+ private:
+  std::optional<cv::Mat> decodeNext() {
     cv::Mat raw;
     if (video_.isOpened()) {
       if (!video_.read(raw) || raw.empty()) {
@@ -105,13 +145,6 @@ class FrameSource {
     return toGrey(raw);
   }
 
-  double fps() const { return fps_; }
-  const std::string& end() const { return end_; }
-  std::string frameName(int i) const {
-    return files_.empty() ? fmt::format("frame {}", i) : files_[static_cast<std::size_t>(i)].filename().string();
-  }
-
- private:
   cv::Mat toGrey(const cv::Mat& raw) {
     cv::Mat grey;
     if (raw.channels() == 3) cv::cvtColor(raw, grey, cv::COLOR_BGR2GRAY);
@@ -142,48 +175,10 @@ class FrameSource {
   std::string end_;
 };
 
+/// --camera FILE (io::loadCameraFile: every key required, sizes 16 to 8192 px), or table 5.1.
 camera::Intrinsics loadCamera(const std::string& file) {
-  camera::Intrinsics K;
-  if (file.empty()) return K;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, "", "", std::string("a readable YAML camera file (") + e.what() + ")");
-  }
-  if (!root.IsMap()) throw InputError(file, "", "", "a YAML map with alpha_x, alpha_y, skew, x0, y0, width, height");
-  auto number = [&](const char* key, double& value) {
-    if (!root[key]) return;
-    try {
-      value = root[key].as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(file, key, root[key].Scalar(), "a number");
-    }
-  };
-  auto integer = [&](const char* key, int& value) {
-    if (!root[key]) return;
-    try {
-      value = root[key].as<int>();
-    } catch (const YAML::Exception&) {
-      throw InputError(file, key, root[key].Scalar(), "an integer");
-    }
-  };
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    static const std::vector<std::string> known = {"alpha_x", "alpha_y", "skew", "x0", "y0", "width", "height"};
-    if (std::find(known.begin(), known.end(), key) == known.end()) {
-      throw InputError(file, key, kv.second.IsScalar() ? kv.second.Scalar() : "", "one of alpha_x, alpha_y, skew, x0, y0, width, height");
-    }
-  }
-  number("alpha_x", K.alpha_x);
-  number("alpha_y", K.alpha_y);
-  number("skew", K.skew);
-  number("x0", K.x0);
-  number("y0", K.y0);
-  integer("width", K.width);
-  integer("height", K.height);
-  if (const auto problem = K.validate()) throw InputError(file, "", "", *problem);
-  return K;
+  if (file.empty()) return camera::Intrinsics{};
+  return io::loadCameraFile(file);
 }
 
 std::string fixed(double v) { return fmt::format("{:.6g}", v); }
@@ -251,7 +246,9 @@ void trackCommand(const TrackArgs& a) {
                                          .photometric_normalisation = a.photometric};
   if (const auto problem = options.validate()) throw InputError("command line", "tracker options", "", *problem);
   const camera::Intrinsics K = loadCamera(a.camera_file);
-  FrameSource source{fs::path(a.input)};
+  if (!(a.max_mpixel > 0 && a.max_mpixel <= 1024))
+    throw InputError("command line", "--max-mpixel", fmt::format("{}", a.max_mpixel), "a limit in (0, 1024] Mpixel");
+  FrameSource source{fs::path(a.input), static_cast<std::uint64_t>(a.max_mpixel * 1e6)};
   const fs::path out = a.out;
   std::error_code ec;
   fs::create_directories(out, ec);
@@ -351,7 +348,18 @@ void registerTrackCommand(CLI::App& app) {
   cmd->add_option("--x84", args->x84, "affine consistency monitor with X84: on|off (R4.3)")->capture_default_str();
   cmd->add_option("--camera", args->camera_file, "camera YAML: alpha_x, alpha_y, skew, x0, y0, width, height (default table 5.1)");
   cmd->add_flag("--photometric", args->photometric, "photometric normalisation per window (R4.6)");
-  cmd->callback([args] { trackCommand(*args); });
+  cmd->add_option("--max-mpixel", args->max_mpixel, "refuse frames larger than this, Mpixel (read from the headers)")
+      ->capture_default_str();
+  cmd->callback([args] {
+    // OpenCV's assertions and allocation failures on this input are input errors, not bugs.
+    try {
+      trackCommand(*args);
+    } catch (const cv::Exception& e) {
+      throw InputError(args->input, "INPUT", e.msg, "frames OpenCV can process");
+    } catch (const std::bad_alloc&) {
+      throw InputError(args->input, "INPUT", "out of memory", "smaller frames (--max-mpixel)");
+    }
+  });
 }
 
 }  // namespace seahold::app

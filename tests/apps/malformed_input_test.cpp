@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <vector>
+
+#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -90,6 +93,161 @@ cv::Mat texture(int size, int seed) {
   cv::GaussianBlur(noise, smooth, {0, 0}, 2.0);
   cv::normalize(smooth, smooth, 0, 255, cv::NORM_MINMAX);
   return smooth;
+}
+
+// ---- hostile files: every loader gives exit 2 naming the file and the key ------------------
+
+/// exit 2 (not 4, not a signal, not a hang) and every `names` in stderr.
+void expectRefused(const std::vector<std::string>& args, const std::vector<std::string>& names, const std::string& what,
+                   double deadline_s = 60) {
+  const auto r = runSeahold(args, CliOptions{.deadline_s = deadline_s});
+  ASSERT_FALSE(r.timed_out) << what << ": " << describe(r);
+  ASSERT_TRUE(r.exited) << what << ": " << describe(r);
+  EXPECT_EQ(r.exit_code, 2) << what << ": " << describe(r);
+  for (const auto& n : names)
+    EXPECT_NE(r.err.find(n), std::string::npos) << what << ": the message should name " << n << "\n" << describe(r);
+}
+
+std::string pngHeader(std::uint32_t w, std::uint32_t h) {
+  std::string b("\x89PNG\r\n\x1a\n", 8);
+  b += std::string("\0\0\0\x0d", 4) + "IHDR";
+  for (std::uint32_t v : {w, h})
+    for (int s = 24; s >= 0; s -= 8) b += static_cast<char>((v >> s) & 0xFF);
+  b += std::string("\x08\x00\x00\x00\x00", 5) + std::string(4, '\0');
+  return b;
+}
+
+std::string camera(const std::string& width) {
+  return "alpha_x: 800\nalpha_y: 800\nskew: 0\nx0: 64\ny0: 64\nwidth: " + width + "\nheight: 128\n";
+}
+
+TEST(HostileFiles, ScenarioFilesThatAreNotPlainYamlMaps) {
+  const fs::path dir = freshTempDir("hostile-scenario");
+  const std::string out = (dir / "out").string();
+  auto file = [&](const std::string& name, const std::string& text) {
+    const fs::path p = dir / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  };
+  expectRefused({"run", file("dup.yaml", "duration: 30\ncontrol:\n  Ts: 0.1\n  Ts: 0.2\n"), "--out", out},
+                {"dup.yaml", "control.Ts", "twice"}, "a duplicate key");
+  expectRefused({"run", file("listkey.yaml", "[duration]: 30\n"), "--out", out}, {"listkey.yaml", "plain key"},
+                "a list as a key");
+  fs::create_directories(dir / "adir.yaml");
+  expectRefused({"run", (dir / "adir.yaml").string(), "--out", out}, {"adir.yaml", "directory"}, "a directory");
+  ASSERT_EQ(::mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);
+  expectRefused({"run", (dir / "fifo.yaml").string(), "--out", out}, {"fifo.yaml", "FIFO"}, "a FIFO", 20);
+  const fs::path big = file("big.yaml", "# " + std::string(5u << 20, 'x') + "\nduration: 1\n");
+  expectRefused({"run", big.string(), "--out", out}, {"big.yaml", "4 MiB"}, "a 5 MiB file");
+  fs::create_symlink(dir / "loop.yaml", dir / "loop.yaml");
+  expectRefused({"run", (dir / "loop.yaml").string(), "--out", out}, {"loop.yaml", "loop"}, "a symlink loop");
+  // The same checks on a file the scenario names (the vehicle) and on the preset's camera.
+  fs::create_symlink(dir / "vloop.yaml", dir / "vloop.yaml");
+  expectRefused({"run", file("v.yaml", "vehicle: " + (dir / "vloop.yaml").string() + "\n"), "--out", out},
+                {"vloop.yaml"}, "a vehicle file that is a symlink loop");
+  fs::remove_all(dir);
+}
+
+TEST(HostileFiles, ScenarioValuesRefusedAtLoad) {
+  const fs::path dir = freshTempDir("hostile-values");
+  const std::string out = (dir / "out").string();
+  std::ofstream(dir / "cam10.yaml") << camera("10");
+  std::ofstream(dir / "cam100000.yaml") << camera("100000");
+  const std::vector<std::tuple<std::string, std::vector<std::string>, std::vector<std::string>>> cases = {
+      {"a lamp fault on the points sensor", {"faults=[{type: lamp, start: 1, duration: 1, severity: 0.5}]"}, {"faults.0.type", "sensor: images"}},
+      {"an occluder on the points sensor", {"faults=[{type: occluder, start: 1, duration: 1, severity: 0.5}]"}, {"faults.0.type"}},
+      {"camera width 10", {"camera=" + (dir / "cam10.yaml").string()}, {"cam10.yaml", "width"}},
+      {"camera width 100000", {"camera=" + (dir / "cam100000.yaml").string()}, {"cam100000.yaml", "width", "8192"}},
+      {"duration < Ts", {"duration=0.1"}, {"duration", "control period"}},
+      {"integration step 1e-6", {"duration=1", "integration_step=1e-6"}, {"integration_step", "1e-05"}},
+      {"10^4+ RK4 steps a period", {"duration=1", "integration_step=1e-5"}, {"integration_step", "10^4"}},
+      {"seabed distance 1e5 m", {"duration=1", "seabed.distance=1e5"}, {"seabed.distance"}},
+      {"exposure gain 1e9", {"duration=1", "seabed.exposure_gain=1e9"}, {"seabed.exposure_gain"}},
+      {"texture size 500 m", {"duration=1", "seabed.texture_size=500"}, {"seabed.texture_size"}},
+  };
+  for (const auto& [what, sets, names] : cases) {
+    std::vector<std::string> args{"run", "--preset", "ch6-run1", "--out", out};
+    for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+    expectRefused(args, names, what);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(HostileFiles, TrackCameraFile) {
+  const fs::path dir = freshTempDir("hostile-track-camera");
+  const fs::path frame = dir / "frame.png";
+  cv::imwrite(frame.string(), cv::Mat(128, 128, CV_8U, cv::Scalar(100)));
+  const std::string out = (dir / "out").string();
+  std::ofstream(dir / "listkey.yaml") << "[alpha_x]: 800\n";
+  std::ofstream(dir / "dup.yaml") << camera("128") << "alpha_x: 700\n";
+  std::ofstream(dir / "wide.yaml") << camera("100000");
+  std::ofstream(dir / "narrow.yaml") << camera("10");
+  std::ofstream(dir / "text.yaml") << camera("lots");
+  fs::create_directories(dir / "adir");
+  fs::create_symlink(dir / "loop.yaml", dir / "loop.yaml");
+  for (const auto& [name, key] : std::vector<std::pair<std::string, std::string>>{
+           {"listkey.yaml", "plain key"}, {"dup.yaml", "alpha_x"}, {"wide.yaml", "width"}, {"narrow.yaml", "width"},
+           {"text.yaml", "width"}, {"adir", "directory"}, {"loop.yaml", "loop"}, {"missing.yaml", "no such file"}}) {
+    expectRefused({"track", frame.string(), "--out", out, "--camera", (dir / name).string()}, {name, key},
+                  "track --camera " + name);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(HostileFiles, TrackImagesRefusedFromTheirHeader) {
+  const fs::path dir = freshTempDir("hostile-track-images");
+  const std::string out = (dir / "out").string();
+  std::ofstream(dir / "huge.png", std::ios::binary) << pngHeader(100000, 100000);
+  // Refused from the header: no decoder ran, so nothing near 10^10 bytes was allocated (the
+  // process would need > 10 GB, and the message names the claimed size).
+  expectRefused({"track", (dir / "huge.png").string(), "--out", out}, {"huge.png", "100000 x 100000"}, "a 10^10 px PNG");
+  fs::create_directories(dir / "folder");
+  cv::imwrite((dir / "folder" / "a.png").string(), texture(128, 1));
+  std::ofstream(dir / "folder" / "b.png", std::ios::binary) << pngHeader(100000, 100000);
+  expectRefused({"track", (dir / "folder").string(), "--out", out}, {"b.png", "100000 x 100000"},
+                "a folder with one huge frame");
+  // A limit of its own: a 128 x 128 frame is over 0.01 Mpixel.
+  cv::imwrite((dir / "small.png").string(), texture(128, 1));
+  expectRefused({"track", (dir / "small.png").string(), "--out", out, "--max-mpixel", "0.01"}, {"small.png", "128 x 128", "10000 pixels"},
+                "--max-mpixel 0.01");
+  // A corrupt PNG: a good header, garbage after it.
+  std::ofstream(dir / "corrupt.png", std::ios::binary) << pngHeader(64, 64) << std::string(300, '\x33');
+  expectRefused({"track", (dir / "corrupt.png").string(), "--out", out}, {"corrupt.png"}, "a corrupt PNG");
+  ASSERT_EQ(::mkfifo((dir / "fifo.png").c_str(), 0600), 0);
+  expectRefused({"track", (dir / "fifo.png").string(), "--out", out}, {"fifo.png", "regular file"}, "a FIFO", 20);
+  fs::create_symlink(dir / "loop.png", dir / "loop.png");
+  expectRefused({"track", (dir / "loop.png").string(), "--out", out}, {"loop.png", "loop"}, "a symlink loop");
+  fs::remove_all(dir);
+}
+
+TEST(HostileFiles, RenderScenarios) {
+  const fs::path dir = freshTempDir("hostile-render");
+  const std::string out = (dir / "out").string();
+  std::ofstream(dir / "huge.png", std::ios::binary) << pngHeader(100000, 100000);
+  std::ofstream(dir / "corrupt.png", std::ios::binary) << pngHeader(64, 64) << std::string(300, '\x33');
+  const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> cases = {
+      // On a 30 deg slope, 10 m/s for 50 frames at 5 Hz runs the camera into the seabed.
+      {"into_seabed.yaml", "seabed: {slope_deg: 30}\ntrajectory: {speed_m_s: 10, angle_deg: 180, frames: 50}\n",
+       {"into_seabed.yaml", "trajectory", "below the seabed"}},
+      {"dup.yaml", "lamp: {level_percent: 50, level_percent: 60}\n", {"dup.yaml", "lamp.level_percent"}},
+      {"listkey.yaml", "[lamp]: 1\n", {"listkey.yaml", "plain key"}},
+      {"lamp.yaml", "lamp: {level_percent: 150}\n", {"lamp.yaml", "lamp"}},
+      {"gain.yaml", "sensor: {gain_dn: -1}\n", {"gain.yaml", "sensor"}},
+      {"tile.yaml", "seabed: {tile_texels_log2: 30}\n", {"tile.yaml", "seabed"}},
+      {"nanlamp.yaml", "lamp: {position_m: [.nan, 0, 0]}\n", {"nanlamp.yaml", "lamp.position_m"}},
+      {"huge_image.yaml", "seabed: {type: image, image: huge.png}\n", {"huge.png", "100000 x 100000"}},
+      {"corrupt_image.yaml", "seabed: {type: image, image: corrupt.png}\n", {"corrupt.png"}},
+      {"pixels.yaml", "seabed: {max_image_mpixel: -1}\n", {"seabed.max_image_mpixel"}},
+  };
+  for (const auto& [name, yaml, names] : cases) {
+    std::ofstream(dir / name) << yaml;
+    expectRefused({"render", (dir / name).string(), "--out", out}, names, "render " + name);
+  }
+  fs::create_symlink(dir / "loop.yaml", dir / "loop.yaml");
+  expectRefused({"render", (dir / "loop.yaml").string(), "--out", out}, {"loop.yaml", "loop"}, "render: a symlink loop");
+  ASSERT_EQ(::mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);
+  expectRefused({"render", (dir / "fifo.yaml").string(), "--out", out}, {"fifo.yaml", "FIFO"}, "render: a FIFO", 20);
+  fs::remove_all(dir);
 }
 
 void truncateFile(const fs::path& p, double fraction) {

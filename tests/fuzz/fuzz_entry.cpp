@@ -8,7 +8,7 @@
 #include "seahold/core/error.hpp"
 #include "seahold/io/scenario.hpp"
 #include "seahold/io/vehicle_file.hpp"
-#include "seahold/rig/rig_file.hpp"
+#include "seahold/io/rig_file.hpp"
 
 namespace seahold::fuzz {
 
@@ -71,7 +71,7 @@ Verdict loadInput(Target t, std::string_view bytes, const fs::path& scratch_dir)
         break;
       }
       case Target::VehicleFile: (void)io::loadVehicleFile(writeScratch(bytes, scratch_dir)); break;
-      case Target::RigFile: (void)rig::loadRigFile(writeScratch(bytes, scratch_dir)); break;
+      case Target::RigFile: (void)io::loadRigFile(writeScratch(bytes, scratch_dir)); break;
       case Target::CameraFile: (void)io::loadCameraFile(writeScratch(bytes, scratch_dir)); break;
     }
   } catch (const InputError&) {

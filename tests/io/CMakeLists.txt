@@ -1,3 +1,5 @@
 seahold_test(test_io_scenario SOURCES scenario_test.cpp DEPS seahold::io)
 seahold_test(test_io_atomic_file SOURCES atomic_file_test.cpp DEPS seahold::io)
 seahold_test(test_io_file_names SOURCES file_names_test.cpp DEPS seahold::io)
+seahold_test(test_io_rig_file SOURCES rig_file_test.cpp DEPS seahold::io)
+seahold_test(test_io_yaml_file SOURCES yaml_file_test.cpp DEPS seahold::io)

@@ -95,6 +95,66 @@ TEST(Scenario, SettleDwellAndLimitCycleArePositiveSeconds) {
   EXPECT_EQ(refusal("max_limit_cycle: .nan\n").key(), "max_limit_cycle");
 }
 
+TEST(Scenario, TimeLimitsAreCheckedAtLoad) {
+  // duration shorter than one control period: no period would run.
+  EXPECT_EQ(refusal("duration: 0.1\n").key(), "duration");
+  EXPECT_NO_THROW(loadScenario({.sets = {"duration=0.2"}}));
+  EXPECT_EQ(refusal("integration_step: 1.0e-6\n").key(), "integration_step");
+  // 1e-5 s is allowed by itself, but 0.2 s / 1e-5 s = 2e4 RK4 steps a period is not.
+  const InputError steps = refusal("integration_step: 1.0e-5\n");
+  EXPECT_EQ(steps.key(), "integration_step");
+  EXPECT_NE(steps.expected().find("10^4"), std::string::npos);
+  EXPECT_NO_THROW(loadScenario({.sets = {"integration_step=2e-5"}}));  // exactly 1e4 steps
+  EXPECT_EQ(refusal("integration_step: 0.3\n").key(), "integration_step");  // longer than Ts
+}
+
+TEST(Scenario, ImageOnlyFaultsOnThePointSensorAreRefused) {
+  for (const char* type : {"lamp", "occluder", "marine_snow"}) {
+    const InputError e = refusal(std::string("faults:\n  - {type: ") + type + ", start: 1, duration: 1, severity: 0.5}\n");
+    EXPECT_EQ(e.key(), "faults.0.type") << type;
+    EXPECT_NE(e.expected().find("sensor: images"), std::string::npos) << type;
+  }
+  EXPECT_NO_THROW(loadScenario({.sets = {"sensor=images", "faults=[{type: lamp, start: 1, duration: 1, severity: 0.5}]"}}));
+  EXPECT_NO_THROW(loadScenario({.sets = {"faults=[{type: dropped_frames, start: 1, duration: 1}]"}}));
+}
+
+TEST(Scenario, RendererOptionsAreRangeCheckedByKey) {
+  EXPECT_EQ(refusal("seabed:\n  distance: 20000\n").key(), "seabed.distance");
+  EXPECT_EQ(refusal("seabed:\n  exposure_gain: 1.0e9\n").key(), "seabed.exposure_gain");
+  EXPECT_EQ(refusal("seabed:\n  texture_size: 500\n").key(), "seabed.texture_size");
+  EXPECT_EQ(refusal("seabed:\n  clear_half_width: 1.0e6\n").key(), "seabed.clear_half_width");
+  EXPECT_EQ(refusal("seabed:\n  type: image\n  texture_image: /nonexistent.png\n").key(), "seabed.texture_image");
+}
+
+TEST(Scenario, CameraImageSizeIsBounded) {
+  for (const char* size : {"10", "100000", "15", "8193"}) {
+    const fs::path cam = writeTemp(std::string("cam") + size + ".yaml",
+                                   std::string("alpha_x: 800\nalpha_y: 800\nskew: 0\nx0: 8\ny0: 8\nwidth: ") + size +
+                                       "\nheight: 64\n");
+    try {
+      loadCameraFile(cam);
+      ADD_FAILURE() << size << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "width");
+      EXPECT_EQ(e.file(), cam.string());
+    }
+  }
+  const fs::path ok = writeTemp("cam-ok.yaml", "alpha_x: 800\nalpha_y: 800\nskew: 0\nx0: 8\ny0: 8\nwidth: 16\nheight: 8192\n");
+  EXPECT_EQ(loadCameraFile(ok).height, 8192);
+  const fs::path missing = writeTemp("cam-missing.yaml", "alpha_x: 800\n");
+  try {
+    loadCameraFile(missing);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), missing.string());  // a missing key names the camera file
+  }
+}
+
+TEST(Scenario, DuplicateKeysInAnyLayerAreRefused) {
+  EXPECT_EQ(refusal("control:\n  Ts: 0.1\n  Ts: 0.2\n").key(), "control.Ts");
+  EXPECT_EQ(refusal("{}\n", {"faults=[{type: jitter, type: lamp, start: 0, duration: 1}]"}).key(), "faults.0.type");
+}
+
 TEST(Scenario, TooFewTargetPointsAreRefused) {
   const InputError e = refusal("target:\n  points: [[0, 0, 3], [1, 0, 3], [0, 1, 3]]\n");
   EXPECT_EQ(e.key(), "target.points");
@@ -151,16 +211,18 @@ TEST(Scenario, FaultsDefaultToNoneAndLoadInOrder) {
 TEST(Scenario, MalformedFaultsAreRefusedWithTheirKey) {
   auto key = [](const std::string& fault) { return refusal("faults:\n  - " + fault + "\n").key(); };
   EXPECT_EQ(key("{type: dropped_frame, start: 1, duration: 1}"), "faults.0.type");
-  EXPECT_EQ(key("{type: lamp, start: 1, duration: -1, severity: 0.5}"), "faults.0.duration");
-  EXPECT_EQ(key("{type: lamp, start: .nan, duration: 1}"), "faults.0.start");
-  EXPECT_EQ(key("{type: lamp, start: 1, duration: 1, severity: .nan}"), "faults.0.severity");
-  EXPECT_EQ(key("{type: lamp, start: 1, duration: 1, colour: red}"), "faults.0.colour");
+  EXPECT_EQ(key("{type: jitter, start: 1, duration: -1, severity: 0.5}"), "faults.0.duration");
+  EXPECT_EQ(key("{type: jitter, start: .nan, duration: 1}"), "faults.0.start");
+  EXPECT_EQ(key("{type: jitter, start: 1, duration: 1, severity: .nan}"), "faults.0.severity");
+  EXPECT_EQ(key("{type: jitter, start: 1, duration: 1, severity: 11}"), "faults.0.severity");
+  EXPECT_EQ(key("{type: jitter, start: 1, duration: 1, colour: red}"), "faults.0.colour");
   EXPECT_EQ(key("{type: thruster_stuck, start: 1, duration: 1, severity: 2}"), "faults.0.severity");
-  EXPECT_EQ(key("{type: occluder, start: 1, duration: 1, severity: 0}"), "faults.0.severity");
+  EXPECT_EQ(refusal("sensor: images\nfaults:\n  - {type: occluder, start: 1, duration: 1, severity: 0}\n").key(),
+            "faults.0.severity");
   EXPECT_EQ(key("{start: 1, duration: 1}"), "faults.0.type");
-  EXPECT_EQ(key("{type: lamp, start: 1}"), "faults.0.duration");
+  EXPECT_EQ(key("{type: jitter, start: 1}"), "faults.0.duration");
   EXPECT_EQ(key("[1, 2]"), "faults.0");
-  EXPECT_EQ(refusal("faults:\n  - {type: lamp, start: 1, duration: 1}\n  - {type: x, start: 1, duration: 1}\n").key(),
+  EXPECT_EQ(refusal("faults:\n  - {type: jitter, start: 1, duration: 1}\n  - {type: x, start: 1, duration: 1}\n").key(),
             "faults.1.type");
   EXPECT_EQ(refusal("faults: {type: lamp}\n").key(), "faults");
   EXPECT_EQ(refusal("{}\n", {"faults=[{type: jitter, start: 0, duration: -2}]"}).key(), "faults.0.duration");

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "seahold/rig/rig_file.hpp"
+#include "seahold/io/rig_file.hpp"
 #include "seahold/vehicle/surge_sway_model.hpp"
 
 namespace seahold::rig::test {
@@ -13,7 +13,7 @@ inline std::filesystem::path dataDir() {
   return env && *env ? std::filesystem::path(env) : std::filesystem::path(SEAHOLD_TEST_DATA_DIR);
 }
 
-inline RigParams portal() { return loadRigFile(dataDir() / "rigs" / "portal.yaml"); }
+inline RigParams portal() { return io::loadRigFile(dataDir() / "rigs" / "portal.yaml"); }
 
 inline vehicle::SurgeSwayModel reducedAngus() {
   vehicle::SurgeSwayParams p;

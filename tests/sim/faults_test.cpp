@@ -123,8 +123,8 @@ TEST(Faults, MalformedFaultsAreRefusedWithTheKey) {
     return std::string("(accepted)");
   };
   EXPECT_EQ(key("faults=[{type: gremlin, start: 0, duration: 1}]"), "faults.0.type");
-  EXPECT_EQ(key("faults=[{type: lamp, start: 0, duration: -1}]"), "faults.0.duration");
-  EXPECT_EQ(key("faults=[{type: lamp, start: 0, duration: 1, severity: .nan}]"), "faults.0.severity");
+  EXPECT_EQ(key("faults=[{type: jitter, start: 0, duration: -1}]"), "faults.0.duration");
+  EXPECT_EQ(key("faults=[{type: jitter, start: 0, duration: 1, severity: .nan}]"), "faults.0.severity");
 }
 
 }  // namespace

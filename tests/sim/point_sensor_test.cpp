@@ -35,6 +35,34 @@ TEST(PointSensor, BoundedImageLosesPointsOutsideIt) {
   EXPECT_EQ(unbounded.observe(far, rng).num_visible, 4);
 }
 
+TEST(PointSensor, PointsStartingOutsideABoundedImageHaveTheirProjectionNotGarbage) {
+  // One point 2 m to the side at 3 m: u = x0 + 801.6 * 2/3 ~ 826 px, outside the 512 px image.
+  std::vector<Vec3> pts = square();
+  pts.push_back({2.0, 0.0, 3.0});
+  const camera::Intrinsics K{.alpha_x = 801.6, .alpha_y = 787.0, .skew = 0, .x0 = 292.1, .y0 = 242.6,
+                             .width = 512, .height = 512};
+  for (int run = 0; run < 2; ++run) {
+    PointSensor s(K, pts, {.bounded = true});
+    Rng rng(1);
+    const auto& obs = s.observe(Pose{}, rng);
+    ASSERT_EQ(obs.size(), 5u);
+    EXPECT_EQ(obs.num_visible, 4);
+    EXPECT_FALSE(obs.visible[4]);
+    EXPECT_NEAR(obs.pixel_star[4].x(), 292.1 + 801.6 * 2.0 / 3.0, 1e-9);
+    EXPECT_NEAR(obs.pixel_star[4].y(), 242.6, 1e-9);
+    EXPECT_EQ(obs.pixel[4], obs.pixel_star[4]);  // not seen: the desired pixel, as documented
+    const auto& later = s.observe(Pose{Mat3::Identity(), Vec3(0.01, 0, 0)}, rng);
+    EXPECT_FALSE(later.visible[4]);
+    EXPECT_NEAR(later.pixel[4].x(), 292.1 + 801.6 * 2.0 / 3.0, 1e-9);
+  }
+  // Behind the camera: never projected, documented NaN.
+  PointSensor behind(K, {{0, 0, -3.0}, {0, 0, 3}, {0.1, 0, 3}, {0, 0.1, 3}}, {.bounded = true});
+  Rng rng(1);
+  const auto& obs = behind.observe(Pose{}, rng);
+  EXPECT_TRUE(std::isnan(obs.pixel_star[0].x()));
+  EXPECT_FALSE(obs.visible[0]);
+}
+
 TEST(PointSensor, NoiseHasThePixelStandardDeviationOf631) {
   // sigma_pix = 800 sigma_m / d*: the shared draw moves every point by n(k) (cos th, sin th, 1).
   const double sigma_pix = 4.0;

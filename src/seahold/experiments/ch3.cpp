@@ -11,7 +11,7 @@
 #include "seahold/io/data_paths.hpp"
 #include "seahold/io/vehicle_file.hpp"
 #include "seahold/rig/emulation.hpp"
-#include "seahold/rig/rig_file.hpp"
+#include "seahold/io/rig_file.hpp"
 
 namespace seahold::experiments {
 
@@ -89,7 +89,7 @@ Ch3Report reproduceCh3(const Ch3Options& options) {
   const fs::path vehicle_file = io::resolveDataFile("vehicles", options.vehicle, "vehicle", "");
   const fs::path rig_file = io::resolveDataFile("rigs", options.rig, "rig", "");
   const auto model = io::loadVehicleFile(vehicle_file);
-  const rig::RigParams base = rig::loadRigFile(rig_file);
+  const rig::RigParams base = io::loadRigFile(rig_file);
   const fs::path csv_dir = options.out_dir / "ch3";
   fs::create_directories(csv_dir);
 

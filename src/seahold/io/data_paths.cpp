@@ -16,14 +16,21 @@ fs::path dataDir() {
 
 fs::path resolveDataFile(const std::string& folder, const std::string& name_or_path,
                          const std::string& key, const std::string& context_file) {
+  // A path that names something (even a directory, a FIFO or a link loop) is returned as given:
+  // the loader that reads it (io::readInputFile) refuses what is not a regular file, by name.
+  auto present = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::exists(fs::symlink_status(p, ec));
+  };
   const fs::path given(name_or_path);
-  if (given.has_extension() && fs::is_regular_file(given)) return given;
+  if (given.has_extension() && present(given)) return given;
   if (!context_file.empty() && given.is_relative()) {
     const fs::path beside = fs::path(context_file).parent_path() / given;
-    if (given.has_extension() && fs::is_regular_file(beside)) return beside;
+    if (given.has_extension() && present(beside)) return beside;
   }
   const fs::path named = dataDir() / folder / (name_or_path + ".yaml");
-  if (fs::is_regular_file(named)) return named;
+  std::error_code ec;
+  if (fs::is_regular_file(named, ec)) return named;
   std::string known;
   for (const auto& n : listDataFiles(folder)) known += (known.empty() ? "" : ", ") + n;
   throw InputError(context_file, key, name_or_path,
@@ -33,9 +40,10 @@ fs::path resolveDataFile(const std::string& folder, const std::string& name_or_p
 std::vector<std::string> listDataFiles(const std::string& folder) {
   std::vector<std::string> names;
   const fs::path dir = dataDir() / folder;
-  if (!fs::is_directory(dir)) return names;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return names;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".yaml") names.push_back(it->path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
 }

@@ -1,12 +1,14 @@
 #include "seahold/io/scenario.hpp"
 
-#include <array>
 #include <cmath>
 #include <set>
 
 #include "seahold/core/error.hpp"
 #include "seahold/core/rotation.hpp"
 #include "seahold/io/data_paths.hpp"
+#include "seahold/io/file_names.hpp"
+#include "seahold/io/image_file.hpp"
+#include "seahold/io/scenario_reader.hpp"
 #include "seahold/io/yaml_tree.hpp"
 
 namespace seahold::io {
@@ -27,120 +29,16 @@ std::string toString(Scheme s) {
 
 namespace {
 
-constexpr std::array<std::pair<FaultType, const char*>, 9> kFaultNames{{
-    {FaultType::DroppedFrames, "dropped_frames"},
-    {FaultType::FrozenCamera, "frozen_camera"},
-    {FaultType::Jitter, "jitter"},
-    {FaultType::Lamp, "lamp"},
-    {FaultType::Occluder, "occluder"},
-    {FaultType::MarineSnow, "marine_snow"},
-    {FaultType::ThrusterStuck, "thruster_stuck"},
-    {FaultType::Calibration, "calibration"},
-    {FaultType::Dstar, "dstar"},
-}};
-
-}  // namespace
-
-std::string toString(FaultType f) {
-  for (const auto& [type, name] : kFaultNames)
-    if (type == f) return name;
-  return "?";
-}
-
-std::optional<FaultType> faultTypeFromName(const std::string& name) {
-  for (const auto& [type, n] : kFaultNames)
-    if (n == name) return type;
-  return std::nullopt;
-}
-
-namespace {
-
 constexpr int kMaxPresetDepth = 16;
 
-/// Typed access to the merged tree; errors name the file the key came from.
-class Reader {
- public:
-  explicit Reader(const LayeredYaml& tree) : tree_(tree) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& expected) const {
-    throw InputError(tree_.originOf(key), key, value, expected);
-  }
-  YAML::Node node(const std::string& key) const {
-    YAML::Node n = lookup(tree_.root, key);
-    if (!n.IsDefined()) fail(key, "(missing)", "a value");
-    return n;
-  }
-  std::string scalarText(const YAML::Node& n) const { return n.IsScalar() ? n.Scalar() : "(not a scalar)"; }
-
-  double number(const std::string& key) const { return numberOf(node(key), key); }
-  double numberOf(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(key, "(not a scalar)", "a number");
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, n.Scalar(), "a number");
-    }
-    if (!std::isfinite(v)) fail(key, n.Scalar(), "a finite number");
-    return v;
-  }
-  double positive(const std::string& key) const {
-    const double v = number(key);
-    if (!(v > 0)) fail(key, node(key).Scalar(), "a positive number");
-    return v;
-  }
-  double nonNegative(const std::string& key) const {
-    const double v = number(key);
-    if (v < 0) fail(key, node(key).Scalar(), "a number >= 0");
-    return v;
-  }
-  long integer(const std::string& key, long lo, long hi) const {
-    const YAML::Node n = node(key);
-    const double v = number(key);
-    if (v != std::floor(v) || v < lo || v > hi)
-      fail(key, n.Scalar(), "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return static_cast<long>(v);
-  }
-  bool boolean(const std::string& key) const {
-    const YAML::Node n = node(key);
-    try {
-      if (n.IsScalar()) return n.as<bool>();
-    } catch (const YAML::Exception&) {
-    }
-    fail(key, scalarText(n), "true or false");
-  }
-  std::string text(const std::string& key) const {
-    const YAML::Node n = node(key);
-    if (!n.IsScalar()) fail(key, "(not a scalar)", "a text value");
-    return n.Scalar();
-  }
-  std::vector<double> numbers(const std::string& key, std::size_t size) const {
-    const YAML::Node n = node(key);
-    if (!n.IsSequence() || (size && n.size() != size))
-      fail(key, scalarText(n), "a list of " + std::to_string(size) + " numbers");
-    std::vector<double> out;
-    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(numberOf(n[i], key + "." + std::to_string(i)));
-    return out;
-  }
-  Vec3 vec3(const std::string& key) const {
-    const auto v = numbers(key, 3);
-    return {v[0], v[1], v[2]};
-  }
-  Vec6 vec6(const std::string& key) const {
-    const auto v = numbers(key, 6);
-    return Eigen::Map<const Vec6>(v.data());
-  }
-  std::string originOf(const std::string& key) const { return tree_.originOf(key); }
-
- private:
-  const LayeredYaml& tree_;
-};
+using Reader = ScenarioReader;
 
 YAML::Node schema() { return loadYamlFile(dataDir() / "scenarios" / "defaults.yaml"); }
 
 fs::path presetFile(const std::string& name, const std::string& from) {
   const fs::path p = dataDir() / "scenarios" / (name + ".yaml");
-  if (name == "defaults" || !fs::is_regular_file(p)) {
+  std::error_code ec;
+  if (name == "defaults" || !isFileNameComponent(name) || !fs::is_regular_file(p, ec)) {
     std::string known;
     for (const auto& [n, d] : listPresets()) known += (known.empty() ? "" : ", ") + n;
     throw InputError(from, "preset", name, "one of the presets [" + known + "]");
@@ -183,72 +81,6 @@ void checkGains(const Reader& r, const std::string& key, const Vec6& g) {
   if ((g.array() < 0).any()) r.fail(key, "a negative gain", "gains >= 0 (positive diagonal matrices, (6.26))");
 }
 
-/// faults: a list of {type, start, duration, severity} maps; the schema checks only that it is a
-/// list, so every element is checked here.
-std::vector<Fault> parseFaults(const Reader& r) {
-  const YAML::Node n = r.node("faults");
-  if (!n.IsSequence()) r.fail("faults", "(not a list)", "a list of {type, start, duration, severity}");
-  std::string names;
-  for (const auto& [type, name] : kFaultNames) names += (names.empty() ? "" : ", ") + std::string(name);
-  std::vector<Fault> out;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    const std::string key = "faults." + std::to_string(i);
-    const YAML::Node f = n[i];
-    if (!f.IsMap()) r.fail(key, r.scalarText(f), "a map {type, start, duration, severity}");
-    for (const auto& kv : f) {
-      const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(not a name)";
-      if (!std::set<std::string>{"type", "start", "duration", "severity"}.count(k))
-        r.fail(key + "." + k, "(unknown key)", "one of the keys [type, start, duration, severity]");
-    }
-    Fault fault;
-    const YAML::Node type = f["type"];
-    if (!type.IsDefined()) r.fail(key + ".type", "(missing)", "one of " + names);
-    if (!type.IsScalar()) r.fail(key + ".type", "(not a name)", "one of " + names);
-    const auto t = faultTypeFromName(type.Scalar());
-    if (!t) r.fail(key + ".type", type.Scalar(), "one of " + names);
-    fault.type = *t;
-    auto number = [&](const char* name, bool required, double fallback) {
-      const YAML::Node v = f[name];
-      if (!v.IsDefined()) {
-        if (required) r.fail(key + "." + name, "(missing)", "a number");
-        return fallback;
-      }
-      return r.numberOf(v, key + "." + name);
-    };
-    fault.start_s = number("start", true, 0.0);
-    if (fault.start_s < 0) r.fail(key + ".start", f["start"].Scalar(), "a time >= 0 s");
-    fault.duration_s = number("duration", true, 0.0);
-    if (fault.duration_s < 0) r.fail(key + ".duration", f["duration"].Scalar(), "a duration >= 0 s");
-    fault.severity = number("severity", false, 1.0);
-    const std::string sev = f["severity"].IsDefined() ? f["severity"].Scalar() : "1";
-    const double s = fault.severity;
-    switch (fault.type) {
-      case FaultType::Jitter:
-      case FaultType::Lamp:
-        if (s < 0) r.fail(key + ".severity", sev, "a factor >= 0");
-        break;
-      case FaultType::Occluder:
-        if (!(s > 0 && s <= 1)) r.fail(key + ".severity", sev, "a fraction of the image area in (0, 1]");
-        break;
-      case FaultType::ThrusterStuck:
-        if (std::abs(s) > 1) r.fail(key + ".severity", sev, "a thruster value in [-1, 1]");
-        break;
-      case FaultType::Calibration:
-        if (!(std::abs(s) < 0.5)) r.fail(key + ".severity", sev, "a fraction in (-0.5, 0.5)");
-        break;
-      case FaultType::MarineSnow:
-        if (!(s > 0 && s <= 10)) r.fail(key + ".severity", sev, "a density factor in (0, 10]");
-        break;
-      case FaultType::Dstar:
-        if (!(s > 0)) r.fail(key + ".severity", sev, "a factor > 0");
-        break;
-      default: break;
-    }
-    out.push_back(fault);
-  }
-  return out;
-}
-
 std::string emit(const YAML::Node& n) {
   YAML::Emitter e;
   e << n;
@@ -256,26 +88,6 @@ std::string emit(const YAML::Node& n) {
 }
 
 }  // namespace
-
-camera::Intrinsics loadCameraFile(const fs::path& file) {
-  const YAML::Node n = loadYamlFile(file);
-  YAML::Node schemaTree(YAML::NodeType::Map);
-  for (const char* k : {"alpha_x", "alpha_y", "skew", "x0", "y0", "width", "height"}) schemaTree[k] = 0;
-  checkAgainstSchema(n, schemaTree, file.string());
-  LayeredYaml tree;
-  mergeLayer(tree, n, file.string());
-  const Reader r(tree);
-  camera::Intrinsics K;
-  K.alpha_x = r.positive("alpha_x");
-  K.alpha_y = r.positive("alpha_y");
-  K.skew = r.number("skew");
-  K.x0 = r.number("x0");
-  K.y0 = r.number("y0");
-  K.width = static_cast<int>(r.integer("width", 1, 1 << 15));
-  K.height = static_cast<int>(r.integer("height", 1, 1 << 15));
-  if (auto why = K.validate()) throw InputError(file.string(), "", "", *why);
-  return K;
-}
 
 std::vector<std::pair<std::string, std::string>> listPresets() {
   std::vector<std::pair<std::string, std::string>> out;
@@ -308,7 +120,6 @@ Scenario loadScenario(const ScenarioRequest& request) {
   Scenario sc;
   sc.name = r.text("name");
   sc.description = r.text("description");
-  const std::string ctx = request.file ? request.file->string() : "";
   sc.vehicle_file = resolveDataFile("vehicles", r.text("vehicle"), "vehicle", r.originOf("vehicle"));
   sc.camera_file = resolveDataFile("cameras", r.text("camera"), "camera", r.originOf("camera"));
   sc.camera = loadCameraFile(sc.camera_file);
@@ -327,20 +138,26 @@ Scenario loadScenario(const ScenarioRequest& request) {
   if (!std::set<std::string>{"gravel", "concrete_bottom", "concrete_block", "hose_pipe", "image"}.count(sb.type))
     r.fail("seabed.type", sb.type, "gravel, concrete_bottom, concrete_block, hose_pipe or image");
   sb.seed = static_cast<std::uint64_t>(r.integer("seabed.seed", 0, 1L << 53));
-  sb.distance = r.positive("seabed.distance");
+  sb.distance = r.inRange("seabed.distance", 0.0, 1000.0, true);
   sb.slope_deg = r.number("seabed.slope_deg");
   if (sb.slope_deg < 0 || sb.slope_deg > 80) r.fail("seabed.slope_deg", std::to_string(sb.slope_deg), "an angle in [0, 80] degrees");
   sb.lamp_percent = r.nonNegative("seabed.lamp_percent");
   if (sb.lamp_percent > 100) r.fail("seabed.lamp_percent", std::to_string(sb.lamp_percent), "a level in [0, 100] %");
-  sb.exposure_gain = r.positive("seabed.exposure_gain");
+  sb.exposure_gain = r.inRange("seabed.exposure_gain", 0.0, 1000.0, true);
   sb.sensor_noise = r.boolean("seabed.sensor_noise");
   sb.marine_snow = r.boolean("seabed.marine_snow");
   const std::string tex = r.text("seabed.texture_image");
   sb.texture_image = tex.empty() ? dataDir() / "textures" / "gravel.png" : fs::path(tex);
-  if (sb.type == "image" && !fs::is_regular_file(sb.texture_image))
-    r.fail("seabed.texture_image", sb.texture_image.string(), "an existing image file");
-  sb.texture_size = r.positive("seabed.texture_size");
-  sb.clear_half_width = r.nonNegative("seabed.clear_half_width");
+  if (sb.type == "image") {
+    // The picture's header is read now, so a bad file is refused before a run starts.
+    try {
+      checkImageFile(sb.texture_image, "seabed.texture_image");
+    } catch (const InputError& e) {
+      r.fail("seabed.texture_image", sb.texture_image.string() + ": " + e.value(), e.expected());
+    }
+  }
+  sb.texture_size = r.inRange("seabed.texture_size", 0.0, 100.0, true);
+  sb.clear_half_width = r.inRange("seabed.clear_half_width", 0.0, 1000.0);
   TrackerConfig& tk = sc.tracker;
   tk.features = static_cast<int>(r.integer("tracker.features", 4, 1000));
   tk.window = static_cast<int>(r.integer("tracker.window", 7, 25));
@@ -391,15 +208,24 @@ Scenario loadScenario(const ScenarioRequest& request) {
   sc.noise.quantise_px = r.boolean("noise.quantise_px");
 
   sc.duration = r.positive("duration");
+  if (sc.duration < c.Ts)
+    r.fail("duration", numberText(sc.duration), "at least one control period (control.Ts = " + numberText(c.Ts) + " s)");
   sc.integration_step = r.positive("integration_step");
-  if (sc.integration_step > c.Ts) r.fail("integration_step", std::to_string(sc.integration_step), "a step no longer than control.Ts");
-  if (sc.duration / c.Ts > 1e8) r.fail("duration", std::to_string(sc.duration), "at most 1e8 control periods");
+  if (sc.integration_step < kMinIntegrationStep)
+    r.fail("integration_step", numberText(sc.integration_step), "an RK4 step of at least 1e-05 s");
+  if (sc.integration_step > c.Ts)
+    r.fail("integration_step", numberText(sc.integration_step), "a step no longer than control.Ts (" + numberText(c.Ts) + " s)");
+  if (c.Ts / sc.integration_step > kMaxStepsPerPeriod)
+    r.fail("integration_step", numberText(sc.integration_step),
+           "at most 10^4 RK4 steps per control period (control.Ts / integration_step = " +
+               numberText(c.Ts / sc.integration_step) + ")");
+  if (sc.duration / c.Ts > 1e8) r.fail("duration", numberText(sc.duration), "at most 1e8 control periods");
   sc.hold_radius = r.positive("hold_radius");
   sc.settle_window = r.positive("settle_window");
   sc.settle_dwell = r.positive("settle_dwell");
   sc.max_limit_cycle = r.positive("max_limit_cycle");
   sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1L << 53)));
-  sc.faults = parseFaults(r);
+  sc.faults = parseFaults(r, sc.sensor == Sensor::Images);
 
   if (c.scheme == Scheme::GroundTruthPid && sc.plant == Plant::Rig)
     r.fail("control.scheme", "gt-pid", "the vehicle plant: the ground-truth PID of (7.1) runs on the model alone");

@@ -4,7 +4,12 @@
 // Layers, each overriding the one before (data/scenarios/defaults.yaml lists every key):
 //   defaults.yaml <- the preset chain (`preset: NAME`) <- the scenario file <- --set key=value.
 // Every value is checked at this boundary; a bad one throws InputError naming the file it came
-// from, the key, the value and what was expected.
+// from, the key, the value and what was expected. The parts: yaml_file (reading a file safely),
+// yaml_tree (layers, schema, --set), scenario_reader (typed access), faults, camera_file.
+//
+// Time (checked at load): control.Ts >= duration is refused (no period would run), as are an
+// integration_step below kMinIntegrationStep or more than kMaxStepsPerPeriod RK4 steps in one
+// control period.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -13,6 +18,8 @@
 
 #include "seahold/camera/pinhole.hpp"
 #include "seahold/core/types.hpp"
+#include "seahold/io/camera_file.hpp"  // loadCameraFile
+#include "seahold/io/faults.hpp"       // Fault, FaultType
 
 namespace seahold::io {
 
@@ -75,38 +82,8 @@ struct TrackerConfig {
   bool photometric = false;
 };
 
-/// A fault injected into the loop (`faults:`), active for start <= t < start + duration.
-/// The meaning of severity depends on the type (data/scenarios/defaults.yaml):
-///   dropped_frames  no image: the sensor gives nothing (severity unused)
-///   frozen_camera   the last frame (and its correspondences) repeated (severity unused)
-///   jitter          control period ~ max(h, N(0.213 s, (0.115 s severity)^2)) (R2.4), severity >= 0
-///   lamp            lamp power multiplied by severity >= 0 (images only)
-///   occluder        a dark disc of area severity x the image area, drifting across (images only), (0, 1]
-///   marine_snow     marine snow on, its density x severity in (0, 10] (images only)
-///   thruster_stuck  the port thruster held at severity in [-1, 1]
-///   calibration     the estimator's focal lengths and principal point scaled by 1 + severity, |severity| < 0.5
-///   dstar           the law's d* and Z_g* multiplied by severity > 0
-enum class FaultType {
-  DroppedFrames,
-  FrozenCamera,
-  Jitter,
-  Lamp,
-  Occluder,
-  MarineSnow,
-  ThrusterStuck,
-  Calibration,
-  Dstar,
-};
-std::string toString(FaultType f);
-std::optional<FaultType> faultTypeFromName(const std::string& name);
-
-struct Fault {
-  FaultType type = FaultType::DroppedFrames;
-  double start_s = 0.0;
-  double duration_s = 0.0;
-  double severity = 1.0;
-  bool activeAt(double t_s) const { return t_s >= start_s && t_s < start_s + duration_s; }
-};
+inline constexpr double kMinIntegrationStep = 1e-5;  ///< s
+inline constexpr double kMaxStepsPerPeriod = 1e4;    ///< control.Ts / integration_step
 
 struct Scenario {
   std::string name;
@@ -154,8 +131,5 @@ Scenario loadScenario(const ScenarioRequest& request);
 
 /// Built-in presets: (name, description), from data/scenarios.
 std::vector<std::pair<std::string, std::string>> listPresets();
-
-/// The camera file format (alpha_x, alpha_y, skew, x0, y0, width, height). Throws InputError.
-camera::Intrinsics loadCameraFile(const std::filesystem::path& file);
 
 }  // namespace seahold::io

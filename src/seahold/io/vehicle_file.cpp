@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "seahold/core/error.hpp"
+#include "seahold/io/yaml_file.hpp"
 
 namespace seahold::io {
 
@@ -152,17 +153,7 @@ SurgeSwayParams readSurgeSway(const Reader& in) {
 
 vehicle::VehicleDescription readVehicleFile(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(file, "", "", "an existing vehicle file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, "", e.msg, "valid YAML (line " + std::to_string(e.mark.line + 1) + ")");
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, "", e.what(), "a readable YAML file");
-  }
-  if (!root.IsMap()) throw InputError(file, "", Reader::text(root), "a map of vehicle parameters");
+  const YAML::Node root = loadYamlFile(path);
   const Reader in(file, root);
   vehicle::VehicleDescription d;
   const std::string model = in.string("model", true);

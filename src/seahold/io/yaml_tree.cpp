@@ -60,21 +60,8 @@ std::string LayeredYaml::originOf(const std::string& key) const {
   while (true) {
     if (auto it = origin.find(k); it != origin.end()) return it->second;
     const auto dot = k.rfind('.');
-    if (dot == std::string::npos) return "scenario";
+    if (dot == std::string::npos) return fallback_origin;
     k = k.substr(0, dot);
-  }
-}
-
-YAML::Node loadYamlFile(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file))
-    throw InputError(file.string(), "", "", "an existing, readable YAML file");
-  try {
-    YAML::Node n = YAML::LoadFile(file.string());
-    if (n.IsNull()) return YAML::Node(YAML::NodeType::Map);
-    if (!n.IsMap()) throw InputError(file.string(), "", shapeName(n), "a YAML map of keys at the top level");
-    return n;
-  } catch (const YAML::Exception& e) {
-    throw InputError(file.string(), "", "line " + std::to_string(e.mark.line + 1), "valid YAML (" + e.msg + ")");
   }
 }
 
@@ -132,6 +119,7 @@ void applySet(LayeredYaml& into, const std::string& expression, const YAML::Node
   } catch (const YAML::Exception& e) {
     throw InputError("--set", key, expression.substr(eq + 1), "a YAML value (" + e.msg + ")");
   }
+  checkYamlTree(value, "--set", key);
   const auto parts = split(key);
   // Walk the schema and the tree together; a numeric part indexes a list.
   YAML::Node schemaNode = schema;

@@ -8,18 +8,18 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "seahold/io/yaml_file.hpp"
+
 namespace seahold::io {
 
 struct LayeredYaml {
   YAML::Node root = YAML::Node(YAML::NodeType::Map);
   std::map<std::string, std::string> origin;  ///< dotted key path -> file that set it
+  std::string fallback_origin = "scenario";   ///< named for a key no layer set
 
   /// The file a key (or its nearest parent) came from.
   std::string originOf(const std::string& key) const;
 };
-
-/// Parses a YAML file; a missing file or a syntax error throws InputError naming the file and line.
-YAML::Node loadYamlFile(const std::filesystem::path& file);
 
 /// Checks overlay's keys and shapes against schema (maps must be maps, sequences sequences,
 /// scalars scalars; a null schema value accepts a scalar). Throws InputError naming source.

@@ -1,3 +1,3 @@
 seahold_module(rig
-  SOURCES rig_params.cpp stepper_axis.cpp cartesian_rig.cpp emulation.cpp rig_file.cpp
-  DEPS seahold::core seahold::vehicle yaml-cpp fmt::fmt)
+  SOURCES rig_params.cpp stepper_axis.cpp cartesian_rig.cpp emulation.cpp
+  DEPS seahold::core seahold::vehicle fmt::fmt)

@@ -1,7 +1,7 @@
 #pragma once
 // Parameters of the emulated Cartesian (portal) robot of thesis chapter 3 (SPEC R2) and of the
 // emulation loop that makes it follow a vehicle model (3.3.1, fig. 3.3). Values come from a rig
-// file (data/rigs/portal.yaml, read by rig_file.hpp); the defaults here are neutral placeholders.
+// file (data/rigs/portal.yaml, read by io/rig_file.hpp); the defaults here are neutral placeholders.
 //
 // Frames: the rig frame R has its origin at the home (lower) end of each axis; X and Y span the
 // horizontal plane of the tank, Z points down. The emulation maps the vehicle's Earth frame W

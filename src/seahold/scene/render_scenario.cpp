@@ -12,6 +12,8 @@
 
 #include "seahold/core/error.hpp"
 #include "seahold/core/rotation.hpp"
+#include "seahold/io/image_file.hpp"
+#include "seahold/io/yaml_file.hpp"
 
 namespace seahold::scene {
 
@@ -56,10 +58,12 @@ class Reader {
     if (!v.IsSequence() || v.size() != 3) throw InputError(file_, path + "." + key, YAML::Dump(v), "[x, y, z] metres");
     for (int i = 0; i < 3; ++i) {
       try {
+        if (!v[i].IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "not a scalar");
         value[i] = v[i].as<double>();
       } catch (const YAML::Exception&) {
         throw InputError(file_, path + "." + key, YAML::Dump(v), "three numbers");
       }
+      if (!std::isfinite(value[i])) throw InputError(file_, path + "." + key, YAML::Dump(v), "three finite numbers");
     }
   }
 
@@ -86,7 +90,8 @@ std::string resolveImage(const std::string& image, const std::string& scenario_f
   if (p.is_absolute()) return image;
   if (!scenario_file.empty()) {
     const fs::path beside = fs::path(scenario_file).parent_path() / p;
-    if (fs::exists(beside)) return beside.string();
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(beside, ec))) return beside.string();
   }
   return (fs::path(dataDirectory()) / p).string();
 }
@@ -121,12 +126,7 @@ Pose CameraTrajectory::poseAt(int frame) const {
 }
 
 RenderScenario parseRenderScenario(std::string_view yaml_text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, "", e.what(), "valid YAML");
-  }
+  const YAML::Node root = io::parseYaml(yaml_text, file);
   const Reader r(file);
   RenderScenario sc;
   if (!root || root.IsNull()) return sc;
@@ -135,7 +135,7 @@ RenderScenario parseRenderScenario(std::string_view yaml_text, const std::string
 
   const YAML::Node sb = root["seabed"];
   r.allowOnly(sb, "seabed", {"type", "seed", "distance_m", "slope_deg", "slope_azimuth_deg", "image", "image_size_m",
-                             "texel_m", "tile_texels_log2"});
+                             "texel_m", "tile_texels_log2", "max_image_mpixel"});
   std::string type = std::string(seabedTypeName(o.seabed.texture.type));
   r.get(sb, "seabed", "type", type);
   const auto t = seabedTypeFromName(type);
@@ -154,7 +154,15 @@ RenderScenario parseRenderScenario(std::string_view yaml_text, const std::string
   r.get(sb, "seabed", "image_size_m", o.seabed.texture.image_size_m);
   r.get(sb, "seabed", "texel_m", o.seabed.texture.texel_m);
   r.get(sb, "seabed", "tile_texels_log2", o.seabed.texture.tile_texels_log2);
+  double max_mpixel = static_cast<double>(o.seabed.texture.max_image_pixels) / 1e6;
+  r.get(sb, "seabed", "max_image_mpixel", max_mpixel);
+  if (!(max_mpixel >= 1e-6 && max_mpixel <= 1024))
+    throw InputError(file, "seabed.max_image_mpixel", std::to_string(max_mpixel), "a limit in [1e-6, 1024] Mpixel");
+  o.seabed.texture.max_image_pixels = static_cast<std::uint64_t>(max_mpixel * 1e6);
   r.check(o.seabed.validate(), "seabed", "");
+  // The picture's header is checked here, so a bad image is refused before anything renders.
+  if (*t == SeabedType::Image)
+    io::checkImageFile(o.seabed.texture.image_path, "seabed.image", o.seabed.texture.max_image_pixels);
 
   const YAML::Node lamp = root["lamp"];
   r.allowOnly(lamp, "lamp", {"level_percent", "power_w", "position_m", "beam_exponent"});
@@ -216,15 +224,16 @@ RenderScenario parseRenderScenario(std::string_view yaml_text, const std::string
   const SeabedPlane plane = SeabedPlane::fromSlope(o.seabed.distance_m, o.seabed.slope_rad, o.seabed.slope_azimuth_rad);
   if (plane.heightAbove(tr.wMc_start.t) <= 0.0)
     throw InputError(file, "trajectory.start", "", "a camera start above the seabed (check seabed.distance_m)");
+  // Every frame, not only the first: on a slope the path can run into the seabed.
+  for (int k = 1; k < tr.frames; ++k)
+    if (!(plane.heightAbove(tr.poseAt(k).t) > 0.0))
+      throw InputError(file, "trajectory", "frame " + std::to_string(k) + " below the seabed",
+                       "a camera path that stays above the seabed (check speed_m_s, angle_deg, amplitude_m, frames)");
   return sc;
 }
 
 RenderScenario loadRenderScenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", path, "a readable scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseRenderScenario(ss.str(), path);
+  return parseRenderScenario(io::readInputFile(path, io::kMaxYamlBytes), path);
 }
 
 }  // namespace seahold::scene

@@ -2,7 +2,8 @@
 // A rendering scenario: the renderer's options and a camera trajectory, read from YAML.
 //
 //   seabed:      {type: gravel|concrete_bottom|concrete_block|hose_pipe|image, seed, distance_m,
-//                 slope_deg, slope_azimuth_deg, image, image_size_m, texel_m, tile_texels_log2}
+//                 slope_deg, slope_azimuth_deg, image, image_size_m, texel_m, tile_texels_log2,
+//                 max_image_mpixel (64: a larger picture is refused from its header)}
 //   lamp:        {level_percent, power_w, position_m: [x, y, z], beam_exponent}
 //   water:       {attenuation_per_m, veiling_fraction}
 //   sensor:      {noise: true|false, seed, gain_dn, electrons_per_dn, read_noise_dn,

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "seahold/core/error.hpp"
+#include "seahold/io/image_file.hpp"
 #include "seahold/core/random.hpp"
 
 namespace seahold::scene {
@@ -281,6 +282,7 @@ std::optional<std::string> TextureOptions::validate() const {
   if (type == SeabedType::Image) {
     if (image_path.empty()) return "an image seabed needs image_path";
     if (!(image_size_m > 0.0 && image_size_m < 100.0)) return "image_size_m must lie in (0, 100) metres";
+    if (max_image_pixels < 1) return "max_image_pixels must be at least 1";
   }
   return std::nullopt;
 }
@@ -330,11 +332,18 @@ SeabedTexture SeabedTexture::fromAlbedo(const cv::Mat& albedo_f32, double texel_
 
 SeabedTexture SeabedTexture::generate(const TextureOptions& options) {
   if (options.type == SeabedType::Image) {
-    const cv::Mat grey = cv::imread(options.image_path, cv::IMREAD_GRAYSCALE);
-    if (grey.empty())
-      throw InputError(options.image_path, "seabed.image", options.image_path, "a readable image file");
-    const cv::Mat tile = mirroredPowerOfTwo(grey);
-    return fromAlbedo(tile, options.image_size_m / (tile.cols / 2));
+    io::checkImageFile(options.image_path, "seabed.image", options.max_image_pixels);
+    try {
+      const cv::Mat grey = cv::imread(options.image_path, cv::IMREAD_GRAYSCALE);
+      if (grey.empty())
+        throw InputError(options.image_path, "seabed.image", options.image_path, "a readable image file");
+      const cv::Mat tile = mirroredPowerOfTwo(grey);
+      return fromAlbedo(tile, options.image_size_m / (tile.cols / 2));
+    } catch (const cv::Exception& e) {
+      throw InputError(options.image_path, "seabed.image", e.msg, "an image OpenCV can decode");
+    } catch (const std::bad_alloc&) {
+      throw InputError(options.image_path, "seabed.image", "out of memory while decoding", "a smaller image");
+    }
   }
   const int n = 1 << options.tile_texels_log2;
   Canvas c{n, options.texel_m, std::vector<float>(static_cast<std::size_t>(n) * n)};

@@ -39,6 +39,7 @@ struct TextureOptions {
   double texel_m = 1.0e-3;    ///< procedural texel side: 1 mm (a pixel is 1.4 mm at 1.1 m)
   std::string image_path;     ///< for SeabedType::Image: a greyscale image, grey/255 = albedo
   double image_size_m = 0.6;  ///< ground size of the image's side, metres
+  std::uint64_t max_image_pixels = 64'000'000;  ///< a larger image is refused before decoding
 
   /// Empty when valid, else a sentence naming what is wrong.
   std::optional<std::string> validate() const;
@@ -47,7 +48,8 @@ struct TextureOptions {
 class SeabedTexture {
  public:
   /// Generates the procedural scene or loads the image of `options` (validated by the caller).
-  /// Throws InputError if the image cannot be read.
+  /// Throws InputError if the image cannot be read, is not a PNG, JPEG, BMP or PNM, or its
+  /// header claims more than max_image_pixels (checked before decoding, io::checkImageFile).
   static SeabedTexture generate(const TextureOptions& options);
   /// A tile from an albedo image: CV_32FC1, square, side a power of two >= 2, values in [0, 1],
   /// taken as periodic; each texel texel_m metres a side.

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "seahold/rig/rig_file.hpp"
+#include "seahold/io/rig_file.hpp"
 #include "seahold/vehicle/kinematics.hpp"
 
 namespace seahold::sim {
@@ -12,7 +12,7 @@ namespace seahold::sim {
 Plant::Plant(const io::Scenario& sc, const vehicle::VehicleModel& model)
     : scenario_(sc), model_(model), state_{sc.eta0, sc.nu0}, jitter_rng_(Rng::stream(sc.seed, "fault.jitter")) {
   if (sc.plant == io::Plant::Rig) {
-    rig::RigParams params = rig::loadRigFile(sc.rig_file);
+    rig::RigParams params = io::loadRigFile(sc.rig_file);
     params.emulation.T_vs_s = sc.control.Ts;
     params.emulation.jitter.enabled = sc.rig_jitter;
     rig_ = std::make_unique<rig::RigEmulation>(model_, params, sc.seed, state_);

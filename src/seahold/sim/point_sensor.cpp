@@ -1,6 +1,7 @@
 #include "seahold/sim/point_sensor.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace seahold::sim {
 
@@ -10,9 +11,11 @@ constexpr double kNoiseFocalPx = 800.0;  // f of sigma_pix = f sigma_m / d* (6.3
 
 PointSensor::PointSensor(camera::Intrinsics K, std::vector<Vec3> points_W, PointSensorOptions options)
     : K_(K), points_W_(std::move(points_W)), options_(options) {
-  obs_.m.resize(points_W_.size());
-  obs_.pixel.resize(points_W_.size());
-  obs_.visible.resize(points_W_.size());
+  // NaN until a point is first projected (a point behind the camera has no image).
+  const Vec2 missing = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  obs_.m.assign(points_W_.size(), missing);
+  obs_.pixel.assign(points_W_.size(), missing);
+  obs_.visible.assign(points_W_.size(), 0);
 }
 
 const Correspondences& PointSensor::observe(const Pose& wMc, Rng& rng) {
@@ -32,9 +35,11 @@ const Correspondences& PointSensor::observe(const Pose& wMc, Rng& rng) {
     if (!m) continue;
     Vec2 px = camera::pixelFromNormalised(K_, *m);
     if (options_.quantise_px) px = px.array().round();
-    if (options_.bounded && !camera::insideImage(K_, px, options_.margin_px)) continue;
+    // Outside a bounded image the projection is still recorded (so a point that starts out of
+    // view has a defined pixel_star), but the point is not seen.
     obs_.pixel[i] = px;
     obs_.m[i] = options_.quantise_px ? camera::normalisedFromPixel(K_, px) : *m;
+    if (options_.bounded && !camera::insideImage(K_, px, options_.margin_px)) continue;
     obs_.visible[i] = 1;
     ++obs_.num_visible;
   }

@@ -1,4 +1,4 @@
-#include "seahold/rig/rig_file.hpp"
+#include "seahold/io/rig_file.hpp"
 
 #include <fstream>
 #include <regex>
@@ -7,15 +7,17 @@
 #include <gtest/gtest.h>
 
 #include "seahold/core/error.hpp"
-#include "test_support.hpp"
+#include "seahold/io/data_paths.hpp"
 
-namespace seahold::rig {
+namespace seahold::io {
+
+using namespace seahold::rig;
 namespace {
 
 namespace fs = std::filesystem;
 
 std::string shipped() {
-  std::ifstream in(test::dataDir() / "rigs" / "portal.yaml");
+  std::ifstream in(dataDir() / "rigs" / "portal.yaml");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -38,7 +40,7 @@ InputError refused(const std::string& name, const std::string& text) {
 }
 
 TEST(RigFile, ShippedPortalHasTheThesisValues) {
-  const RigParams p = test::portal();
+  const RigParams p = loadRigFile(dataDir() / "rigs" / "portal.yaml");
   EXPECT_DOUBLE_EQ(p.x.stroke_m, 3.850);
   EXPECT_DOUBLE_EQ(p.y.stroke_m, 2.770);
   EXPECT_DOUBLE_EQ(p.z.stroke_m, 0.300);
@@ -82,4 +84,4 @@ TEST(RigFile, RefusesAMissingKeyAndAMissingFile) {
 }
 
 }  // namespace
-}  // namespace seahold::rig
+}  // namespace seahold::io

@@ -1,4 +1,4 @@
-#include "seahold/rig/rig_file.hpp"
+#include "seahold/io/rig_file.hpp"
 
 #include <cmath>
 #include <set>
@@ -7,8 +7,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include "seahold/core/error.hpp"
+#include "seahold/io/yaml_file.hpp"
 
-namespace seahold::rig {
+namespace seahold::io {
+
+using rig::AxisParams;
+using rig::InnerStepMode;
+using rig::RigParams;
 
 namespace {
 
@@ -128,14 +133,7 @@ class Reader {
 RigParams loadRigFile(const std::filesystem::path& path) {
   const std::string file = path.string();
   const Reader r(file);
-  if (!std::filesystem::is_regular_file(path)) r.fail("", file, "an existing rig file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::Exception& e) {
-    r.fail("", "line " + std::to_string(e.mark.line + 1), std::string("valid YAML (") + e.msg + ")");
-  }
-  if (!root.IsMap()) r.fail("", Reader::text(root), "a map of rig parameters");
+  const YAML::Node root = loadYamlFile(path);
   r.allowOnly(root, "", {"name", "description", "physics_step_s", "axes", "emulation"});
 
   RigParams p;
@@ -176,4 +174,4 @@ RigParams loadRigFile(const std::filesystem::path& path) {
   return p;
 }
 
-}  // namespace seahold::rig
+}  // namespace seahold::io

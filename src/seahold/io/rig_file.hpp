@@ -18,11 +18,11 @@
 
 #include "seahold/rig/rig_params.hpp"
 
-namespace seahold::rig {
+namespace seahold::io {
 
-/// Parses and validates a rig file. Throws seahold::InputError(file, key, value, expected) for
+/// Parses and validates a rig file (read through io::loadYamlFile). Throws seahold::InputError(file, key, value, expected) for
 /// a missing or unreadable file, invalid YAML, a missing, unknown or mistyped key, or a value
 /// that fails RigParams::validate().
-RigParams loadRigFile(const std::filesystem::path& path);
+rig::RigParams loadRigFile(const std::filesystem::path& path);
 
-}  // namespace seahold::rig
+}  // namespace seahold::io
