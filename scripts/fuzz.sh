@@ -4,7 +4,8 @@
 #
 #   bash scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET ...]     (default 60 s, every target)
 #
-# Targets: scenario_file scenario_set vehicle_file rig_file camera_file (tests/fuzz/fuzz_entry.hpp).
+# Targets: scenario_file scenario_set vehicle_file rig_file camera_file render_scenario file_name
+# (tests/fuzz/fuzz_entry.hpp; camera_file is also the loader of `seahold track --camera`).
 # Seeds: data/ (scenarios, vehicles, rigs, cameras), tests/fuzz/corpus/<target>/ and
 # tests/fuzz/regressions/<target>/. The working corpus and any crashing input go to
 # $FUZZ_BUILD_DIR (default build/fuzz)/corpus/<target> and .../artifacts/<target>/; copy a
@@ -15,7 +16,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(scenario_file scenario_set vehicle_file rig_file camera_file)
+((${#targets[@]})) || targets=(scenario_file scenario_set vehicle_file rig_file camera_file render_scenario file_name)
 build="${FUZZ_BUILD_DIR:-build/fuzz}"
 
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }

@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "seahold/core/error.hpp"
+#include "seahold/io/file_names.hpp"
 #include "seahold/io/scenario.hpp"
+#include "seahold/scene/render_scenario.hpp"
 #include "seahold/io/vehicle_file.hpp"
 #include "seahold/io/rig_file.hpp"
 
@@ -21,12 +23,15 @@ std::string targetName(Target t) {
     case Target::VehicleFile: return "vehicle_file";
     case Target::RigFile: return "rig_file";
     case Target::CameraFile: return "camera_file";
+    case Target::RenderScenario: return "render_scenario";
+    case Target::FileName: return "file_name";
   }
   return "unknown";
 }
 
 std::vector<Target> allTargets() {
-  return {Target::ScenarioFile, Target::ScenarioSet, Target::VehicleFile, Target::RigFile, Target::CameraFile};
+  return {Target::ScenarioFile, Target::ScenarioSet,    Target::VehicleFile, Target::RigFile,
+          Target::CameraFile,   Target::RenderScenario, Target::FileName};
 }
 
 std::optional<Target> targetFromName(const std::string& name) {
@@ -73,6 +78,15 @@ Verdict loadInput(Target t, std::string_view bytes, const fs::path& scratch_dir)
       case Target::VehicleFile: (void)io::loadVehicleFile(writeScratch(bytes, scratch_dir)); break;
       case Target::RigFile: (void)io::loadRigFile(writeScratch(bytes, scratch_dir)); break;
       case Target::CameraFile: (void)io::loadCameraFile(writeScratch(bytes, scratch_dir)); break;
+      case Target::RenderScenario: (void)scene::parseRenderScenario(bytes, "fuzz-render.yaml"); break;
+      case Target::FileName: {
+        // The predicate and the throwing check must agree; a name that passes is one element.
+        const bool ok = io::isFileNameComponent(bytes);
+        io::validateFileNameComponent(bytes, "name");
+        if (!ok || (fs::path(std::string(bytes)).filename() != fs::path(std::string(bytes))))
+          throw std::logic_error("file name check disagrees with itself or with std::filesystem");
+        break;
+      }
     }
   } catch (const InputError&) {
     return Verdict::Refused;

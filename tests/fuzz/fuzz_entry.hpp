@@ -16,8 +16,10 @@ enum class Target {
   ScenarioFile,  ///< the bytes are a scenario file: io::loadScenario({.file = ...})
   ScenarioSet,   ///< each line of the bytes is a --set expression over the preset ch6-run1
   VehicleFile,   ///< io::loadVehicleFile
-  RigFile,       ///< rig::loadRigFile
-  CameraFile,    ///< io::loadCameraFile
+  RigFile,         ///< io::loadRigFile
+  CameraFile,      ///< io::loadCameraFile (also `seahold track --camera`)
+  RenderScenario,  ///< scene::parseRenderScenario (`seahold render`), in memory
+  FileName,        ///< io::validateFileNameComponent on the bytes (a scenario `name`, a run name)
 };
 
 /// Folder names of the targets under tests/fuzz/corpus and tests/fuzz/regressions.

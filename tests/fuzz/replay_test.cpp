@@ -29,7 +29,9 @@ std::vector<fs::path> inputsOf(Target t, bool regressions_only) {
       case Target::VehicleFile: dirs.push_back(data / "vehicles"); break;
       case Target::RigFile: dirs.push_back(data / "rigs"); break;
       case Target::CameraFile: dirs.push_back(data / "cameras"); break;
-      case Target::ScenarioSet: break;
+      case Target::RenderScenario:
+      case Target::ScenarioSet:
+      case Target::FileName: break;
     }
   }
   std::vector<fs::path> files;
@@ -71,7 +73,8 @@ TEST_P(Replay, EveryInputLoadsOrIsRefusedWithInputError) {
 TEST_P(Replay, ShippedDataFilesLoad) {
   // The data files themselves are valid: the contract is not satisfied by refusing everything.
   const Target t = GetParam();
-  if (t == Target::ScenarioSet) GTEST_SKIP() << "no data files for --set";
+  if (t == Target::ScenarioSet || t == Target::FileName || t == Target::RenderScenario)
+    GTEST_SKIP() << "no data files for this target";
   const fs::path data = fs::path(SEAHOLD_FUZZ_DIR).parent_path().parent_path() / "data";
   const fs::path dir = data / (t == Target::ScenarioFile ? "scenarios" : t == Target::VehicleFile ? "vehicles"
                                : t == Target::RigFile    ? "rigs"

@@ -23,6 +23,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # Everything compiled here, seahold's modules included, carries coverage and the sanitizers;
 # yaml-cpp itself is the system's (uninstrumented) library.
@@ -33,16 +34,16 @@ add_compile_definitions(SEAHOLD_DATA_DIR="${SEAHOLD_ROOT}/data")
 
 include(${SEAHOLD_ROOT}/cmake/seahold_module.cmake)
 set(PROJECT_SOURCE_DIR ${SEAHOLD_ROOT})  # seahold_module() adds ${PROJECT_SOURCE_DIR}/src
-foreach(module core vehicle camera rig io)
+foreach(module core vehicle camera rig io scene)
   add_subdirectory(${SEAHOLD_ROOT}/src/seahold/${module} ${CMAKE_BINARY_DIR}/${module})
 endforeach()
 
 add_library(seahold_fuzz_entry STATIC ../fuzz_entry.cpp)
 target_include_directories(seahold_fuzz_entry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(seahold_fuzz_entry PUBLIC seahold::io seahold::rig)
+target_link_libraries(seahold_fuzz_entry PUBLIC seahold::io seahold::rig seahold::scene)
 
 foreach(pair scenario_file:ScenarioFile scenario_set:ScenarioSet vehicle_file:VehicleFile rig_file:RigFile
-             camera_file:CameraFile)
+             camera_file:CameraFile render_scenario:RenderScenario file_name:FileName)
   string(REPLACE ":" ";" parts ${pair})
   list(GET parts 0 name)
   list(GET parts 1 enumerator)

@@ -1,0 +1,2 @@
+alpha_x: 800
+alpha_x: 700

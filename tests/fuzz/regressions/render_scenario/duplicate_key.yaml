@@ -1,0 +1,1 @@
+lamp: {level_percent: 50, level_percent: 60}

@@ -1,0 +1,3 @@
+control:
+  Ts: 0.1
+  Ts: 0.2
