@@ -5,7 +5,7 @@ name: default
 description: "ANGUS 003, 2 1/2 D servoing on five ideal points, current (-0.2, -0.1, -0.1) m/s"
 preset: null                 # the preset this scenario builds on (a name from data/scenarios)
 vehicle: angus003            # a name from data/vehicles or a path to a vehicle file
-camera: table5.1             # a name from data/cameras or a path to a camera file
+camera: table5.1             # a name from data/cameras or a path to a camera file (width, height 16 to 8192 px)
 plant: vehicle               # vehicle: the model alone | rig: the model carried by the emulated Cartesian rig (ch. 3)
 rig:
   file: portal               # a name from data/rigs or a path to a rig file
@@ -14,14 +14,14 @@ sensor: points               # points: ideal projection of target.points (ch. 6)
 seabed:                      # the rendered scene (sensor: images)
   type: gravel               # gravel | concrete_bottom | concrete_block | hose_pipe | image
   seed: 7
-  distance: 3.0              # m below the camera at the start
+  distance: 3.0              # m below the camera at the start, (0, 1000]
   slope_deg: 0.0
   lamp_percent: 50.0         # the 150 W lamp's level (ch. 5)
-  exposure_gain: 1.0         # sensor gain relative to the 1.1 m set-up (the camera's automatic exposure, app. B)
+  exposure_gain: 1.0         # (0, 1000]: sensor gain relative to the 1.1 m set-up (the camera's automatic exposure, app. B)
   sensor_noise: true         # shot + read noise and 8-bit quantisation
   marine_snow: false
-  texture_image: ""          # type image: a greyscale picture (default data/textures/gravel.png)
-  texture_size: 0.6          # type image: ground size of the picture's side, m
+  texture_image: ""          # type image: a PNG, JPEG, BMP or PNM picture of at most 64 Mpixel (default data/textures/gravel.png)
+  texture_size: 0.6          # type image: ground size of the picture's side, m, (0, 100]
   clear_half_width: 0.0      # > 0: the texture is erased (flat mean albedo) where |y| < this, m: a bottom
                              # textured only near the image's sway-wise edges (the ch. 7 failure, 7.3.3)
 tracker:                     # the feature tracker (sensor: images)
@@ -63,8 +63,8 @@ noise:
   sigma_pix: 0.0             # tracking noise of (6.31), pixels: sigma_m = sigma_pix * d* / 800
   per_point: false           # false: one draw per period shared by all points, as (6.31) prints
   quantise_px: false         # round image points to whole pixels (A6)
-duration: 600.0              # simulated seconds
-integration_step: 0.02       # RK4 step, s: |lambda h| < 0.06 for ANGUS (vehicle/propagator.hpp); run 2 agrees with 5 ms to 0.1 mm
+duration: 600.0              # simulated seconds, at least one control period
+integration_step: 0.02       # RK4 step, s, >= 1e-5 and at most 10^4 steps per control period: |lambda h| < 0.06 for ANGUS (vehicle/propagator.hpp); run 2 agrees with 5 ms to 0.1 mm
 hold_radius: 2.0             # beyond this distance from the start the vehicle is lost (A4), m
 settle_window: 100.0         # the final window over which "held" is judged (A4), s
 settle_dwell: 30.0           # a settling time counts only if the position then stays in the band this long, s
@@ -74,8 +74,8 @@ faults: []                   # faults injected into the loop, each {type, start 
                              # active for start <= t < start + duration; severity by type (default 1):
   # dropped_frames  no image: the sensor gives nothing (severity unused)
   # frozen_camera   the last frame repeated, so the same correspondences (severity unused)
-  # jitter          control period max(h, N(213 ms, (115 ms x severity)^2)) on the rig and the vehicle (R2.4)
-  # lamp            lamp power x severity (>= 0; images only)
+  # jitter          control period max(h, N(213 ms, (115 ms x severity)^2)) on the rig and the vehicle (R2.4), severity in [0, 10]
+  # lamp            lamp power x severity (>= 0; images only: refused with sensor: points, as are occluder and marine_snow)
   # occluder        a dark disc covering severity (0, 1] of the image area, drifting across (images only)
   # marine_snow     a burst of marine snow: 150 particles/m^3 x severity in (0, 10] (images only)
   # thruster_stuck  the port thruster held at severity in [-1, 1]
