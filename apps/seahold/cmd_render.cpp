@@ -4,8 +4,9 @@
 // Files are written under a temporary name and renamed once complete.
 #include <filesystem>
 #include <numbers>
-#include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 
 #include "seahold/core/error.hpp"
 #include "seahold/core/rotation.hpp"
+#include "seahold/io/atomic_file.hpp"
 #include "seahold/scene/render_scenario.hpp"
 #include "commands.hpp"
 #include "seahold/scene/renderer.hpp"
@@ -33,10 +35,10 @@ void renderScenario(const std::string& scenario_path, const std::string& out_dir
   Rng noise = Rng::stream(sc.noise_seed, "sensor noise");
 
   const fs::path dir(out_dir);
-  const fs::path truth_tmp = dir / "truth.csv.tmp";
-  std::ofstream truth(truth_tmp);
-  if (!truth) throw InputError("", "--out", out_dir, "a writable folder");
-  truth << "frame,t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,h11,h12,h13,h21,h22,h23,h31,h32,h33\n";
+  // Nothing is written through a link planted in the folder: truth.csv is an AtomicFile, and each
+  // frame's temporary file is created afresh (O_EXCL | O_NOFOLLOW) before OpenCV writes it.
+  io::AtomicFile truth(dir / "truth.csv");
+  truth.write("frame,t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,h11,h12,h13,h21,h22,h23,h31,h32,h33\n");
   const Pose wMc0 = sc.trajectory.poseAt(0);
   cv::Mat frame;
   for (int k = 0; k < sc.trajectory.frames; ++k) {
@@ -44,20 +46,20 @@ void renderScenario(const std::string& scenario_path, const std::string& out_dir
     const double t = sc.trajectory.timeAt(k);
     renderer.render(wMc, frame, sc.noise ? &noise : nullptr, t);
     const std::string name = fmt::format("frame_{:04d}.png", k);
-    const fs::path tmp = dir / (name + ".tmp.png");
+    const fs::path tmp = dir / (name + ".partial.png");
+    ::close(io::createExclusive(tmp));
     if (!cv::imwrite(tmp.string(), frame)) throw InputError("", "--out", out_dir, "a writable folder");
+    io::refuseSymlink(dir / name);
     fs::rename(tmp, dir / name);
     const Vec3 rpy = rpyFromRotation(wMc.R) * 180.0 / std::numbers::pi;
     const Mat3 H = renderer.planeHomography(wMc0, wMc);
-    truth << fmt::format("{},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}", k, t, wMc.t.x(), wMc.t.y(), wMc.t.z(),
-                         rpy.x(), rpy.y(), rpy.z());
+    std::string row = fmt::format("{},{:.6f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}", k, t, wMc.t.x(), wMc.t.y(),
+                                  wMc.t.z(), rpy.x(), rpy.y(), rpy.z());
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) truth << fmt::format(",{:.12g}", H(i, j));
-    truth << '\n';
+      for (int j = 0; j < 3; ++j) row += fmt::format(",{:.12g}", H(i, j));
+    truth.write(row + "\n");
   }
-  truth.close();
-  if (!truth) throw InputError("", "--out", out_dir, "a writable folder");
-  fs::rename(truth_tmp, dir / "truth.csv");
+  truth.commit();
 }
 
 }  // namespace

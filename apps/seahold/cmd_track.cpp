@@ -25,6 +25,7 @@
 #include <opencv2/videoio.hpp>
 #include <spdlog/spdlog.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "commands.hpp"
 #include "seahold/io/camera_file.hpp"
@@ -272,9 +273,13 @@ void trackCommand(const TrackArgs& a) {
   motion.write(
       "frame,n_tracked,h11,h12,h13,h21,h22,h23,h31,h32,h33,roll_deg,pitch_deg,yaw_deg,t_over_d_x,t_over_d_y,"
       "t_over_d_z,n_x,n_y,n_z,z_over_zstar\n");
-  const fs::path video_tmp = out / "overlay.tmp.mp4";
+  const fs::path video_tmp = out / "overlay.partial.mp4";  // created afresh: never a planted link
+  ::close(io::createExclusive(video_tmp));
   cv::VideoWriter video(video_tmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), source.fps(), first->size(), true);
-  if (!video.isOpened()) spdlog::warn("seahold track: cannot open an mp4v video writer; no overlay.mp4");
+  if (!video.isOpened()) {
+    spdlog::warn("seahold track: cannot open an mp4v video writer; no overlay.mp4");
+    fs::remove(video_tmp, ec);
+  }
 
   Rng rng = Rng::stream(0, "track-homography");
   geometry::PlanarMotionEstimator estimator({.robust = true, .n_star = Vec3::UnitZ()});
@@ -322,6 +327,7 @@ void trackCommand(const TrackArgs& a) {
   motion.commit();
   if (video.isOpened()) {
     video.release();
+    io::refuseSymlink(out / "overlay.mp4");
     fs::rename(video_tmp, out / "overlay.mp4", ec);
     if (ec) spdlog::warn("seahold track: cannot rename {}: {}", video_tmp.string(), ec.message());
   }

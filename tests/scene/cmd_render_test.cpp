@@ -62,7 +62,7 @@ TEST(CmdRender, WritesFramesAndTruth) {
   // Frame 2: 0.02 m along +y at 1.1 m: the image moves up by 787 * 0.02 / 1.1 px.
   EXPECT_NEAR(rows[2][3], 0.02, 1e-12);
   EXPECT_NEAR(rows[2][13], -787.0 * 0.02 / 1.1, 1e-6);  // h23
-  EXPECT_FALSE(fs::exists(dir / "out" / "truth.csv.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "truth.csv.partial"));
   fs::remove_all(dir);
 }
 
@@ -72,6 +72,30 @@ TEST(CmdRender, RefusesUnknownKey) {
   std::ofstream(scenario) << "seabed: {type: gravel, colour: red}\n";
   EXPECT_THROW(runCli({"render", scenario.string(), "--out", (dir / "out").string()}), seahold::InputError);
   EXPECT_THROW(runCli({"render", (dir / "missing.yaml").string(), "--out", (dir / "out").string()}), seahold::InputError);
+  fs::remove_all(dir);
+}
+
+TEST(CmdRender, PlantedLinksAreNotWrittenThrough) {
+  const fs::path dir = tempDir("links");
+  const fs::path scenario = dir / "scene.yaml";
+  std::ofstream(scenario) << "seabed: {type: concrete_bottom, tile_texels_log2: 9}\n"
+                             "trajectory: {speed_m_s: 0.05, angle_deg: 90, frames: 2, frame_rate_hz: 5}\n";
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  std::ofstream(dir / "victim.txt") << "keep me\n";
+  // A link under a frame's temporary name is replaced by a fresh file; one under a final name is refused.
+  fs::create_symlink(dir / "victim.txt", out / "frame_0000.png.partial.png");
+  runCli({"render", scenario.string(), "--out", out.string()});
+  EXPECT_FALSE(fs::is_symlink(out / "frame_0000.png"));
+  fs::create_symlink(dir / "victim.txt", out / "truth.csv.partial");
+  fs::remove(out / "truth.csv");
+  fs::create_symlink(dir / "victim.txt", out / "truth.csv");
+  EXPECT_ANY_THROW(runCli({"render", scenario.string(), "--out", out.string()}));
+  std::ifstream victim(dir / "victim.txt");
+  std::string content;
+  std::getline(victim, content);
+  EXPECT_EQ(content, "keep me");
+  EXPECT_EQ(fs::file_size(dir / "victim.txt"), 8u);
   fs::remove_all(dir);
 }
 
