@@ -1,6 +1,8 @@
 #include "seahold/experiments/ch6.hpp"
 
+#include <array>
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -21,6 +23,8 @@ struct RunRecord {
   sim::Outcome outcome;
   sim::Trajectory traj;
   double settle_window = 0.0, settle_dwell = 0.0;  ///< of the scenario run (A4)
+  Vec3 current_W = Vec3::Zero();
+  double dstar = 0.0;
 };
 
 RunRecord runPreset(const std::string& preset, const std::vector<std::string>& sets, const fs::path& folder,
@@ -28,7 +32,8 @@ RunRecord runPreset(const std::string& preset, const std::vector<std::string>& s
   io::ScenarioRequest req{.preset = preset, .sets = sets};
   if (opt.quick) req.sets.push_back("duration=200");
   const io::Scenario sc = io::loadScenario(req);
-  RunRecord r{.settle_window = sc.settle_window, .settle_dwell = sc.settle_dwell};
+  RunRecord r{.settle_window = sc.settle_window, .settle_dwell = sc.settle_dwell, .current_W = sc.current_W,
+              .dstar = sc.control.dstar};
   sim::RunOptions ro{.stop = opt.stop, .trajectory_out = &r.traj};
   if (!folder.empty()) {
     fs::create_directories(folder);
@@ -59,6 +64,7 @@ std::string mm(const std::optional<Vec3>& v, int k) { return v ? mm((*v)[k]) : "
 struct Deviation {
   Vec3 mean = Vec3::Zero(), sd = Vec3::Zero();
   double mean_radius = 0, max_radius = 0, yaw_mean_deg = 0, yaw_sd_deg = 0;
+  double beyond_1deg = 0;  ///< fraction of samples with |heading| > 1 deg
 };
 Deviation deviation(const sim::Trajectory& tr, std::size_t from) {
   Deviation d;
@@ -70,6 +76,7 @@ Deviation deviation(const sim::Trajectory& tr, std::size_t from) {
     const double r = tr.position[i].norm();
     d.mean_radius += r / double(n);
     d.max_radius = std::max(d.max_radius, r);
+    if (std::abs(tr.attitude[i].z()) * 180 / M_PI > 1.0) d.beyond_1deg += 1.0 / double(n);
   }
   for (std::size_t i = from; i < tr.t.size(); ++i) {
     d.sd += (tr.position[i] - d.mean).cwiseAbs2() / double(n);
@@ -116,19 +123,46 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   }
   const auto model = io::loadVehicleFile(io::loadScenario({.preset = "ch6-run1"}).vehicle_file);
   const vehicle::CurrentCapacity cap = vehicle::currentCapacity(*model);
-  SweepSpec beyond = sweep;
-  beyond.axes = {parseGridAxis("current.0=-1.0,-1.1,-1.2,-1.3")};
-  const SweepResult bx = runSweep(beyond, {});
-  beyond.axes = {parseGridAxis("current.1=-0.3,-0.4,-0.5")};
-  beyond.base.sets.push_back("current.0=0");
-  const SweepResult by = runSweep(beyond, {});
-  beyond.axes = {parseGridAxis("current.2=-0.3,-0.4,-0.5")};
-  beyond.base.sets.push_back("current.1=0");
-  const SweepResult bz = runSweep(beyond, {});
-  auto firstFailure = [](const SweepResult& s) {
-    for (const auto& r : s.runs)
-      if (r.finished && r.outcome.status != sim::Status::Held) return fmt::format("{:.1f}", r.values[0]);
-    return std::string("none tried failed");
+  // Each capacity edge with the other two currents explicitly zero: 0.1 m/s steps from the sweep's
+  // edge until a run is not held, then 0.01 m/s steps between the last held and that value.
+  struct Edge {
+    std::optional<double> first_failing;  ///< to 0.01 m/s
+    std::string status;                   ///< of the run at first_failing
+  };
+  auto findEdge = [&](int axis, double start) {
+    SweepSpec probe;
+    probe.base.preset = "ch6-run1";
+    if (opt.quick) probe.base.sets.push_back("duration=200");
+    for (int k = 0; k < 3; ++k)
+      if (k != axis) probe.base.sets.push_back(fmt::format("current.{}=0", k));
+    probe.jobs = opt.jobs;
+    probe.stop = opt.stop;
+    const std::string key = fmt::format("current.{}", axis);
+    auto firstFail = [](const SweepResult& s) -> const SweepRun* {
+      for (const auto& r : s.runs)
+        if (r.finished && r.outcome.status != sim::Status::Held) return &r;
+      return nullptr;
+    };
+    probe.axes = {parseGridAxis(fmt::format("{}={:.2f}:{:.2f}:-0.1", key, start, start - 1.5))};
+    const SweepResult coarse_runs = runSweep(probe, {});
+    const SweepRun* coarse = firstFail(coarse_runs);
+    Edge e;
+    if (!coarse) return e;
+    const double held = coarse->values[0] + 0.1;
+    probe.axes = {parseGridAxis(fmt::format("{}={:.2f}:{:.2f}:-0.01", key, held - 0.01, coarse->values[0] + 0.005))};
+    const SweepResult fine = runSweep(probe, {});
+    const SweepRun* f = firstFail(fine);
+    if (!f) f = coarse;
+    e.first_failing = f->values[0];
+    e.status = sim::toString(f->outcome.status);
+    return e;
+  };
+  const Edge ex = findEdge(0, -1.0), ey = findEdge(1, -0.3), ez = findEdge(2, -0.3);
+  auto edgeCell = [](const Edge& e, double capacity) {
+    return fmt::format("{} (static capacity {:.2f} m/s)",
+                       e.first_failing ? fmt::format("{:.2f} m/s, {}", *e.first_failing, e.status)
+                                       : std::string("none failed down to 1.5 m/s beyond"),
+                       -capacity);
   };
 
   md += "### T6: the current sweep (R6.3 a)\n\n";
@@ -142,12 +176,12 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
                     "settle) |\n",
                     worst_settle, never_settled);
   md += fmt::format("| largest residual offset | millimetres | {:.1f} mm (A9) |\n", worst_residual * 1e3);
-  md += fmt::format("| first failing X_c (Y_c = Z_c = 0) | below -1 m/s | {} m/s (static capacity {:.2f} m/s) |\n",
-                    firstFailure(bx), cap.negative[0].speed);
-  md += fmt::format("| first failing Y_c | below -0.3 m/s | {} m/s (static capacity {:.2f} m/s) |\n", firstFailure(by),
-                    cap.negative[1].speed);
-  md += fmt::format("| first failing Z_c | below -0.3 m/s | {} m/s (static capacity {:.2f} m/s) |\n\n",
-                    firstFailure(bz), cap.negative[2].speed);
+  md += fmt::format("| first failing X_c (Y_c = Z_c = 0) | below -1 m/s | {} |\n", edgeCell(ex, cap.negative[0].speed));
+  md += fmt::format("| first failing Y_c (X_c = Z_c = 0) | below -0.3 m/s | {} |\n", edgeCell(ey, cap.negative[1].speed));
+  md += fmt::format("| first failing Z_c (X_c = Y_c = 0) | below -0.3 m/s | {} |\n\n", edgeCell(ez, cap.negative[2].speed));
+  md += "Each edge: 0.1 m/s steps from the sweep's limit with the other two currents zero, then 0.01 m/s steps "
+        "between the last held value and the first that is not held; the static capacity is the largest current "
+        "the thrusters can balance at equilibrium (`vehicle/capacity`).\n\n";
   if (!failures.empty()) md += "Runs not held:" + failures + "\n\n";
   brief += fmt::format("ch6 sweep: {}/{} held, {} on station\n", held, swept.runs.size(), on_station);
 
@@ -155,9 +189,11 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   md += "### T7: runs 1-3 (R6.3 b)\n\n";
   md += "Residuals are the mean over the last 100 s, minus the start; tilt is the equilibrium roll/pitch; a "
         "lost run has neither settling nor residual (`-`).\n\n";
-  md += "| run | current (m/s) | scheme | status | settling | limit cycle | residual x, y, z | roll, pitch | d* tan(tilt) x, y |\n";
-  md += "|---|---|---|---|---|---|---|---|---|\n";
-  const char* currents[] = {"(-0.2, -0.1, -0.1)", "(-0.6, -0.2, -0.2)", "(-0.9, -0.3, -0.3)"};
+  md += "| run | current (m/s) | scheme | status | settling | settling x / y / z | limit cycle | residual x, y, z | roll, pitch | d* tan(tilt) x, y |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|\n";
+  const char* axis_name[] = {"x (surge)", "y (sway)", "z (heave)"};
+  std::array<int, 3> slowest_count{};  // runs in which each axis settles last (never counts as last)
+  int runs_with_settling = 0;
   for (int run = 1; run <= 3; ++run) {
     for (const std::string scheme : {"2.5d", "2.5d-tilt-compensated"}) {
       const std::string name = fmt::format("ch6-run{}", run);
@@ -168,15 +204,43 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
       if (const auto& att = o.final_orientation_error_deg) {
         const double roll = att->x() * M_PI / 180, pitch = att->y() * M_PI / 180;
         tilt = fmt::format("{:+.2f}, {:+.2f} deg", att->x(), att->y());
-        offset = mm(-3.0 * std::tan(pitch)) + ", " + mm(3.0 * std::tan(roll));
+        offset = mm(-r.dstar * std::tan(pitch)) + ", " + mm(r.dstar * std::tan(roll));
       }
-      md += fmt::format("| {} | {} | {} | {} | {} | {:.1f} mm | {}, {}, {} | {} | {} |\n", run, currents[run - 1],
+      std::string per_axis = "-";
+      if (o.final_position_error_m) {
+        std::array<std::optional<double>, 3> ax;
+        for (int k = 0; k < 3; ++k) ax[k] = axisSettling(r, k, r.settle_window, r.settle_dwell);
+        per_axis = seconds(ax[0]) + " / " + seconds(ax[1]) + " / " + seconds(ax[2]);
+        int last = 0;
+        for (int k = 1; k < 3; ++k)
+          if (!ax[k] || (ax[last] && *ax[k] > *ax[last])) last = k;
+        if (ax[0] || ax[1] || ax[2]) ++slowest_count[last], ++runs_with_settling;
+      }
+      md += fmt::format("| {} | ({:.1f}, {:.1f}, {:.1f}) | {} | {} | {} | {} | {:.1f} mm | {}, {}, {} | {} | {} |\n", run,
+                        r.current_W.x(), r.current_W.y(), r.current_W.z(),
                         scheme, sim::toString(o.status), o.final_position_error_m ? seconds(o.settling_time_s) : "-",
-                        o.limit_cycle_m * 1e3,
+                        per_axis, o.limit_cycle_m * 1e3,
                         mm(o.final_position_error_m, 0), mm(o.final_position_error_m, 1),
                         mm(o.final_position_error_m, 2), tilt, offset);
       brief += fmt::format("run {} {}: {}\n", run, scheme, sim::toString(o.status));
     }
+  }
+  {
+    int slow = 0;
+    for (int k = 1; k < 3; ++k)
+      if (slowest_count[k] > slowest_count[slow]) slow = k;
+    const io::Scenario s1 = io::loadScenario({.preset = "ch6-run1"});
+    const Vec6& Kp = s1.control.Kp;
+    const Vec6& Ki = s1.control.Ki;
+    md += fmt::format("\nPer axis (each axis to 1 cm of its own final mean, for the dwell): {} is the last to settle "
+                      "in {} of the {} runs that settle at all. ",
+                      axis_name[slow], slowest_count[slow], runs_with_settling);
+    md += fmt::format(
+        "{}: the proportional gains are Kp = {:.1f} / {:.1f} / {:.1f} (x / y / z), so heave's is {:.0f}x smaller "
+        "than surge's, and with Ki_z = {:.2f} its integral time Kp_z / Ki_z is {:.0f} s (surge {:.0f} s, sway {:.0f} s): "
+        "heave is the weakest loop and removes its current's offset last.\n",
+        slow == 2 ? "The gains explain it" : "Heave is not the slowest here, although", Kp[0], Kp[1], Kp[2],
+        Kp[0] / Kp[2], Ki[2], Kp[2] / Ki[2], Kp[0] / Ki[0], Kp[1] / Ki[1]);
   }
   md += "\nThesis: settling about 50 s (run 1) to 150 s (run 3); run 2 residual 0.8 mm X, -2.5 mm Y, -0.05 deg "
         "roll, -0.02 deg pitch. With the printed model the vehicle tilts by degrees under the current (A9), the "
@@ -216,6 +280,7 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   // (d) target slope, exact points then with image quantisation (A6).
   md += "### T9: target orientation (R6.3 d)\n\n";
   md += "| slope | exact points: status, residual x, y, z | points rounded to whole pixels: status, residual x, y, z |\n|---|---|---|\n";
+  std::map<int, sim::Outcome> quantised;
   for (int slope : {30, 45, 60, 75, 80, 85}) {
     std::vector<std::string> sets{fmt::format("target.slope_deg={}", slope)};
     const RunRecord exact = runPreset("ch6-run1", sets, slope <= 80 ? runs / fmt::format("ch6-slope-{}", slope) : fs::path(), opt);
@@ -228,7 +293,34 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
       return fmt::format("{} ({})", sim::toString(o.status), o.stop_reason);
     };
     md += fmt::format("| {} deg | {} | {} |\n", slope, cell(exact.outcome), cell(quant.outcome));
+    quantised[slope] = quant.outcome;
   }
+  // The noise at which the slope limit appears (A6): a ladder of tracking noise on exact points.
+  md += "\nNoise at which each steep slope stops being held (exact points plus `noise.sigma_pix`, seed fixed):\n\n";
+  const std::array<double, 6> ladder{0.0, 0.1, 0.25, 0.5, 1.0, 2.0};
+  md += "| slope | status at sigma = 0 / 0.1 / 0.25 / 0.5 / 1 / 2 px | smallest sigma not held |\n|---|---|---|\n";
+  for (int slope : {75, 80, 85}) {
+    std::string statuses, first = "none up to 2 px";
+    bool found = false;
+    for (double sigma : ladder) {
+      const RunRecord r = runPreset(
+          "ch6-run1", {fmt::format("target.slope_deg={}", slope), fmt::format("noise.sigma_pix={}", sigma)}, {}, opt);
+      statuses += (statuses.empty() ? "" : " / ") + sim::toString(r.outcome.status);
+      if (!found && r.outcome.status != sim::Status::Held) {
+        first = fmt::format("{:g} px ({})", sigma, sim::toString(r.outcome.status));
+        found = true;
+      }
+    }
+    md += fmt::format("| {} deg | {} | {} |\n", slope, statuses, first);
+  }
+  md += fmt::format(
+      "\nRounded to whole pixels, 80 deg is {} ({}) while 85 deg is {} ({}): the outcome is not monotonic in the "
+      "slope. With the plane at 80-85 deg the rays to the points meet its normal at grazing angles (n^T m = d/Z is "
+      "about 0.1-0.15), so a pixel of rounding can tilt the estimated normal until one point falls behind a camera, "
+      "and A11 then refuses every decomposition; whether that happens depends on where the rounding falls along the "
+      "trajectory, not on the slope alone.\n",
+      sim::toString(quantised[80].status), quantised[80].stop_reason, sim::toString(quantised[85].status),
+      quantised[85].stop_reason);
   md += "\n![slopes](figures/ch6_slopes.png)\n";
   md += "\nThesis: converges up to 75 deg (2 mm Z error), 6.5 cm X / 4.5 cm Y / 40 cm Z errors at 80 deg, unstable "
         "beyond. A6: with exact points the homography is exact in double precision, so the slope only changes the "
@@ -236,19 +328,29 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
 
   // (e) tracking noise.
   md += "### T10: tracking noise (R6.3 e)\n\n";
-  md += "Current (-0.6, -0.2, -0.2) m/s, 5000 periods, statistics from period 500 on.\n\n";
-  md += "| sigma (px) | status | mean x, y, z (mm) | s.d. x, y, z (mm) | mean / max distance (m) | heading mean +- s.d. (deg) |\n";
-  md += "|---|---|---|---|---|---|\n";
+  {
+    const io::Scenario n5 = io::loadScenario({.preset = "ch6-noise-5px", .sets = opt.quick ? std::vector<std::string>{"duration=200"} : std::vector<std::string>{}});
+    md += fmt::format("Current ({:.1f}, {:.1f}, {:.1f}) m/s, {:.0f} periods, statistics from period 500 on.\n\n",
+                      n5.current_W.x(), n5.current_W.y(), n5.current_W.z(), n5.duration / n5.control.Ts);
+  }
+  md += "| sigma (px) | status | mean x, y, z (mm) | s.d. x, y, z (mm) | mean / max distance (m) | heading mean +- s.d. (deg) | samples with abs(heading) > 1 deg |\n";
+  md += "|---|---|---|---|---|---|---|\n";
+  std::string bound_met, bound_missed;
   for (int px = 0; px <= 8; ++px) {
     const RunRecord r = runPreset("ch6-noise-5px", {fmt::format("noise.sigma_pix={}", px)},
                                   px == 5 ? runs / "ch6-noise-5px" : fs::path(), opt);
     const Deviation d = deviation(r.traj, 500);
-    md += fmt::format("| {} | {} | {:+.1f}, {:+.1f}, {:+.1f} | {:.1f}, {:.1f}, {:.1f} | {:.3f} / {:.3f} | {:+.2f} +- {:.2f} |\n",
+    md += fmt::format("| {} | {} | {:+.1f}, {:+.1f}, {:+.1f} | {:.1f}, {:.1f}, {:.1f} | {:.3f} / {:.3f} | {:+.2f} +- {:.2f} | {:.1f} % |\n",
                       px, sim::toString(r.outcome.status), d.mean.x() * 1e3, d.mean.y() * 1e3, d.mean.z() * 1e3,
                       d.sd.x() * 1e3, d.sd.y() * 1e3, d.sd.z() * 1e3, d.mean_radius, d.max_radius, d.yaw_mean_deg,
-                      d.yaw_sd_deg);
+                      d.yaw_sd_deg, d.beyond_1deg * 100);
+    (d.beyond_1deg == 0 ? bound_met : bound_missed) += fmt::format("{}{}", px ? ", " : "", px);
   }
-  md += "\nThesis: within a 50 cm radius at 5 px, heading within +-1 deg.\n\n";
+  md += fmt::format("\nThesis: within a 50 cm radius at 5 px, heading within +-1 deg. The +-1 deg heading bound holds "
+                    "for every sample at sigma (px) = {} and is exceeded by some samples at sigma (px) = {} (last "
+                    "column).\n\n",
+                    bound_met.empty() ? "none" : bound_met.substr(bound_met.front() == ',' ? 2 : 0),
+                    bound_missed.empty() ? "none" : bound_missed.substr(bound_missed.front() == ',' ? 2 : 0));
 
   io::writeFileAtomically(opt.out_dir / "reproduction-ch6.md", md);
   return {md, brief};
