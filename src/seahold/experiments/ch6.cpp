@@ -313,14 +313,24 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
     }
     md += fmt::format("| {} deg | {} | {} |\n", slope, statuses, first);
   }
+  // Is 80 deg special? The same quantised run at every whole degree from 76 to 86.
+  std::string lost_slopes, kept_slopes;
+  for (int slope = 76; slope <= 86; ++slope) {
+    const RunRecord q = runPreset("ch6-run1", {fmt::format("target.slope_deg={}", slope), "noise.quantise_px=true"},
+                                  {}, opt);
+    std::string& list = q.outcome.status == sim::Status::Lost ? lost_slopes : kept_slopes;
+    list += fmt::format("{}{} ({})", list.empty() ? "" : ", ", slope,
+                        q.outcome.status == sim::Status::Lost ? fmt::format("t = {:.1f} s", q.outcome.sim_time_s)
+                                                              : std::string(sim::toString(q.outcome.status)));
+  }
   md += fmt::format(
-      "\nRounded to whole pixels, 80 deg is {} ({}) while 85 deg is {} ({}): the outcome is not monotonic in the "
-      "slope. With the plane at 80-85 deg the rays to the points meet its normal at grazing angles (n^T m = d/Z is "
-      "about 0.1-0.15), so a pixel of rounding can tilt the estimated normal until one point falls behind a camera, "
-      "and A11 then refuses every decomposition; whether that happens depends on where the rounding falls along the "
-      "trajectory, not on the slope alone.\n",
+      "\nRounded to whole pixels, 80 deg is {} ({}) while 85 deg is {}. 80 deg is not a special geometry: over "
+      "every whole degree from 76 to 86 the quantised run is lost at {} and runs to its end at {}. Every loss is the "
+      "same event: the plane is nearly edge-on, the rounding tilts the estimated normal until no decomposition keeps "
+      "every point in front of both cameras, and A11 refuses them all; whether a given slope meets it depends on "
+      "where the rounding falls along its trajectory, so from about 80 deg on, lost and kept slopes interleave.\n",
       sim::toString(quantised[80].status), quantised[80].stop_reason, sim::toString(quantised[85].status),
-      quantised[85].stop_reason);
+      lost_slopes.empty() ? "none" : lost_slopes, kept_slopes.empty() ? "none" : kept_slopes);
   md += "\n![slopes](figures/ch6_slopes.png)\n";
   md += "\nThesis: converges up to 75 deg (2 mm Z error), 6.5 cm X / 4.5 cm Y / 40 cm Z errors at 80 deg, unstable "
         "beyond. A6: with exact points the homography is exact in double precision, so the slope only changes the "
