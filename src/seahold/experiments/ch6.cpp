@@ -242,16 +242,21 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
         slow == 2 ? "The gains explain it" : "Heave is not the slowest here, although", Kp[0], Kp[1], Kp[2],
         Kp[0] / Kp[2], Ki[2], Kp[2] / Ki[2], Kp[0] / Ki[0], Kp[1] / Ki[1]);
   }
-  md += "\nThesis: settling about 50 s (run 1) to 150 s (run 3); run 2 residual 0.8 mm X, -2.5 mm Y, -0.05 deg "
-        "roll, -0.02 deg pitch. With the printed model the vehicle tilts by degrees under the current (A9), the "
-        "integral action zeroes the controlled point's image error, and the station offset follows d* tan(tilt) "
-        "(last column: x = -d* tan(pitch), y = +d* tan(roll)). The tilt-compensated task removes it.\n\n"
+  {
+    const io::Scenario s1 = io::loadScenario({.preset = "ch6-run1"});
+    md += "\nThesis: settling about 50 s (run 1) to 150 s (run 3); run 2 residual 0.8 mm X, -2.5 mm Y, -0.05 deg "
+          "roll, -0.02 deg pitch. With the printed model the vehicle tilts by degrees under the current (A9), the "
+          "integral action zeroes the controlled point's image error, and the station offset follows d* tan(tilt) "
+          "(last column: x = -d* tan(pitch), y = +d* tan(roll)). The tilt-compensated task removes it.\n\n";
+    md += fmt::format(
         "Settling is the time after which the position stays within 1 cm of its final mean (A4), counted only if "
-        "it then stays there for the settle dwell (30 s): an in-band last sample alone is `never`. The high surge "
+        "it then stays there for the settle dwell ({:.0f} s): an in-band last sample alone is `never`. The high surge "
         "gains make the thrusters ring (the thesis's figs. 6.6 and 6.23); where that limit cycle is 2 cm or more "
         "peak to peak the position never stays in the 1 cm band, and the settling time is `never`. A limit cycle "
-        "over 10 cm peak to peak makes the run `oscillating` rather than `held`. The thesis read its 50-150 s from "
-        "the plots' envelopes.\n\n";
+        "over {:.0f} cm peak to peak makes the run `oscillating` rather than `held`. The thesis read its 50-150 s "
+        "from the plots' envelopes.\n\n",
+        s1.settle_dwell, s1.max_limit_cycle * 100);
+  }
 
   md += "Figures (as figs. 6.2-6.8): ";
   for (const char* fig : {"position_error", "orientation_error", "task_translation", "task_rotation", "thrusters",

@@ -101,9 +101,13 @@ Ch7Report reproduceCh7(const Ch7Options& opt) {
   });
 
   std::string md = "## Chapter 7: 2-D visual servoing on the emulated rig\n\n";
-  md += "Command: `seahold reproduce ch7 --out docs`. Surge/sway model of table 7.1 (R1.4); the visual runs close "
-        "the loop through rendered 512 x 512 images of gravel 1.1 m below the camera, the tracker (20 features, "
-        "13 x 13, one level, X84 on), a RANSAC homography for Z_g = Z_g* det H (7.7), the centre-of-gravity law "
+  const io::Scenario vs1 = io::loadScenario({.preset = "ch7-vs-1"});
+  md += fmt::format("Command: `seahold reproduce ch7 --out docs`. Surge/sway model of table 7.1 (R1.4); the visual runs "
+                    "close the loop through rendered 512 x 512 images of gravel {:.1f} m below the camera, the tracker "
+                    "({} features, {} x {}, {} level(s), X84 {}), ",
+                    vs1.seabed.distance, vs1.tracker.features, vs1.tracker.window, vs1.tracker.window,
+                    vs1.tracker.levels, vs1.tracker.x84 ? "on" : "off");
+  md += "a RANSAC homography for Z_g = Z_g* det H (7.7), the centre-of-gravity law "
         "(7.6) with the restoring sign (A10), one period of delay, and the rig of chapter 3 carrying the camera. "
         "Errors are the mean over the final window, minus the start; settling counts only if the error then stays "
         "under 1 cm for the settle dwell (A4); a lost run has neither (`-`).\n\n";
