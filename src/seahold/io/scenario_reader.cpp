@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "seahold/core/error.hpp"
+#include "seahold/io/yaml_file.hpp"
 
 namespace seahold::io {
 
@@ -24,15 +25,7 @@ YAML::Node ScenarioReader::node(const std::string& key) const {
 }
 
 double ScenarioReader::numberOf(const YAML::Node& n, const std::string& key) const {
-  if (!n.IsScalar()) fail(key, "(not a scalar)", "a number");
-  double v = 0;
-  try {
-    v = n.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(key, n.Scalar(), "a number");
-  }
-  if (!std::isfinite(v)) fail(key, n.Scalar(), "a finite number");
-  return v;
+  return finiteNumber(n, tree_.originOf(key), key);
 }
 
 double ScenarioReader::positive(const std::string& key) const {

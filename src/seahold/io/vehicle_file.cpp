@@ -24,12 +24,7 @@ class Reader {
     throw InputError(file_, key, value, expected);
   }
 
-  static std::string text(const YAML::Node& n) {
-    if (n.IsScalar()) return n.Scalar();
-    if (n.IsSequence()) return "a list of " + std::to_string(n.size());
-    if (n.IsMap()) return "a map";
-    return "null";
-  }
+  static std::string text(const YAML::Node& n) { return describeNode(n); }
 
   void allowOnly(const std::set<std::string>& keys) const {
     for (const auto& kv : root_) {
@@ -59,17 +54,7 @@ class Reader {
     return n.Scalar();
   }
 
-  double number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(key, text(n), "a number");
-    double x = 0.0;
-    try {
-      x = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, n.Scalar(), "a number");
-    }
-    if (!std::isfinite(x)) fail(key, n.Scalar(), "a finite number");
-    return x;
-  }
+  double number(const YAML::Node& n, const std::string& key) const { return finiteNumber(n, file_, key); }
 
   double number(const std::string& key) const { return number(required(key), key); }
 

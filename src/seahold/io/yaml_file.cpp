@@ -1,5 +1,7 @@
 #include "seahold/io/yaml_file.hpp"
 
+#include <cmath>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -80,6 +82,18 @@ std::string describeNode(const YAML::Node& n) {
     case YAML::NodeType::Null: return "null";
     default: return "nothing";
   }
+}
+
+double finiteNumber(const YAML::Node& n, const std::string& file, const std::string& key) {
+  if (!n.IsScalar()) throw InputError(file, key, describeNode(n), "a number");
+  double x = 0.0;
+  try {
+    x = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(file, key, n.Scalar(), "a number");
+  }
+  if (!std::isfinite(x)) throw InputError(file, key, n.Scalar(), "a finite number");
+  return x;
 }
 
 std::string readInputFile(const fs::path& file, std::uintmax_t max_bytes, const std::string& key) {

@@ -37,4 +37,7 @@ YAML::Node loadYamlFile(const std::filesystem::path& file);
 /// A brief description of a node for messages: its scalar text, "a list of N", "a map" or "null".
 std::string describeNode(const YAML::Node& n);
 
+/// The finite number a scalar node holds, or InputError(file, key, the node, "a (finite) number").
+double finiteNumber(const YAML::Node& n, const std::string& file, const std::string& key);
+
 }  // namespace seahold::io
