@@ -60,5 +60,7 @@ duration: 600.0
 integration_step: 0.02
 hold_radius: 2.0
 settle_window: 100.0
+settle_dwell: 30.0
+max_limit_cycle: 0.10
 seed: 1
 faults: []

@@ -1,5 +1,5 @@
 name: ch7-fail
-description: "Ch. 7 failure case (7.3.3): current (0, -0.2) m/s over a bottom textured only near the image's sway-wise edges"
+description: "Ch. 7 failure case (7.3.3): current (0, -0.2) m/s against a proportional-only sway loop too weak to hold the view"
 preset: ch7-vs-1
 vehicle: angus003-reduced
 camera: table5.1
@@ -19,11 +19,11 @@ seabed:
   marine_snow: false
   texture_image: ""
   texture_size: 0.6
-  clear_half_width: 0.31
+  clear_half_width: 0.0
 tracker:
   features: 20
   window: 13
-  levels: 1
+  levels: 3
   x84: true
   photometric: false
 video: false
@@ -43,9 +43,9 @@ control:
   Ts: 0.2
   delay: 1
   lambda: 1.0
-  Kp: [1.0, 2.0, 0, 0, 0, 0]
+  Kp: [1.0, 1.0, 0, 0, 0, 0]
   Kd: [2.0, 2.0, 0, 0, 0, 0]
-  Ki: [0.01, 0.01, 0, 0, 0, 0]
+  Ki: [0.01, 0.0, 0, 0, 0, 0]
   dstar: 1.1
   Zg_star: 1.1
   controlled_point: 0
@@ -60,5 +60,7 @@ duration: 300.0
 integration_step: 0.02
 hold_radius: 2.0
 settle_window: 100.0
+settle_dwell: 30.0
+max_limit_cycle: 0.10
 seed: 1
 faults: []
