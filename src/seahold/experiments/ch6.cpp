@@ -5,6 +5,7 @@
 #include <map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "seahold/io/atomic_file.hpp"
 #include "seahold/io/scenario.hpp"
@@ -350,7 +351,8 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
   }
   md += "| sigma (px) | status | mean x, y, z (mm) | s.d. x, y, z (mm) | mean / max distance (m) | heading mean +- s.d. (deg) | samples with abs(heading) > 1 deg |\n";
   md += "|---|---|---|---|---|---|---|\n";
-  std::string bound_met, bound_missed;
+  std::vector<std::string> bound_met, bound_missed;  // noise levels where |heading| stays within 1 deg, or not
+  double beyond_first = 0, beyond_last = 0;
   for (int px = 0; px <= 8; ++px) {
     const RunRecord r = runPreset("ch6-noise-5px", {fmt::format("noise.sigma_pix={}", px)},
                                   px == 5 ? runs / "ch6-noise-5px" : fs::path(), opt);
@@ -359,13 +361,18 @@ Ch6Report reproduceCh6(const Ch6Options& opt) {
                       px, sim::toString(r.outcome.status), d.mean.x() * 1e3, d.mean.y() * 1e3, d.mean.z() * 1e3,
                       d.sd.x() * 1e3, d.sd.y() * 1e3, d.sd.z() * 1e3, d.mean_radius, d.max_radius, d.yaw_mean_deg,
                       d.yaw_sd_deg, d.beyond_1deg * 100);
-    (d.beyond_1deg == 0 ? bound_met : bound_missed) += fmt::format("{}{}", px ? ", " : "", px);
+    (d.beyond_1deg == 0 ? bound_met : bound_missed).push_back(std::to_string(px));
+    (px == 0 ? beyond_first : beyond_last) = d.beyond_1deg;
   }
-  md += fmt::format("\nThesis: within a 50 cm radius at 5 px, heading within +-1 deg. The +-1 deg heading bound holds "
-                    "for every sample at sigma (px) = {} and is exceeded by some samples at sigma (px) = {} (last "
-                    "column).\n\n",
-                    bound_met.empty() ? "none" : bound_met.substr(bound_met.front() == ',' ? 2 : 0),
-                    bound_missed.empty() ? "none" : bound_missed.substr(bound_missed.front() == ',' ? 2 : 0));
+  md += "\nThesis: within a 50 cm radius at 5 px, heading within +-1 deg. ";
+  if (bound_met.empty())
+    md += fmt::format("The +-1 deg heading bound is not met at any noise level: {:.1f} % of the samples lie beyond it "
+                      "without noise, {:.1f} % at 8 px (last column).\n\n",
+                      beyond_first * 100, beyond_last * 100);
+  else
+    md += fmt::format("The +-1 deg heading bound holds for every sample at sigma = {} px{} (last column).\n\n",
+                      fmt::join(bound_met, ", "),
+                      bound_missed.empty() ? "" : fmt::format(" and is exceeded at {} px", fmt::join(bound_missed, ", ")));
 
   io::writeFileAtomically(opt.out_dir / "reproduction-ch6.md", md);
   return {md, brief};
