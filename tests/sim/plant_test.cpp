@@ -51,7 +51,8 @@ TEST(Plant, ACurrentCarriesTheVehicleAtItsSpeed) {
   // current by the closed form above (RK4 at 10 ms: error ~ (k h)^4 / 120, far below 1e-9).
   const auto model = reducedAngus();
   const Vec3 Vc(0.3, -0.2, 0.0);
-  Plant plant(vehicleScenario(), model);
+  const io::Scenario sc = vehicleScenario();
+  Plant plant(sc, model);
   double t = 0.0;
   for (; t < 10.0 - 1e-9; t += 0.2) ASSERT_FALSE(plant.advance(Vec4::Zero(), Vc, 0.2));
   EXPECT_NEAR(plant.state().nu[0], Vc.x() - relativeSpeed(0.3, -350, 0.6, 1800, t), 1e-9);
@@ -68,7 +69,8 @@ TEST(Plant, ACurrentCarriesTheVehicleAtItsSpeed) {
 
 TEST(Plant, ANonFiniteThrustIsReportedNotPropagated) {
   const auto model = reducedAngus();
-  Plant plant(vehicleScenario(), model);
+  const io::Scenario sc = vehicleScenario();
+  Plant plant(sc, model);
   const auto failure = plant.advance(Vec4(std::nan(""), 0, 0, 0), Vec3::Zero(), 0.2);
   ASSERT_TRUE(failure);
   EXPECT_NE(failure->find("non-finite"), std::string::npos) << *failure;
@@ -100,7 +102,9 @@ TEST(Plant, PeriodIsTsWithoutJitterAndTheMeasuredOnesWithIt) {
   const double p = 0.1887;
   EXPECT_NEAR(clamped / double(n), p, 5 * std::sqrt(p * (1 - p) / n));
   // The draws come from the scenario's seed: a second plant repeats them.
-  Plant again(sc, model), other_seed([&] { io::Scenario o = sc; o.seed = 12; return o; }(), model);
+  io::Scenario sc12 = sc;
+  sc12.seed = 12;
+  Plant again(sc, model), other_seed(sc12, model);
   Plant first(sc, model);
   const double a = first.nextPeriod(1.0);
   EXPECT_EQ(again.nextPeriod(1.0), a);
@@ -123,7 +127,8 @@ TEST(Plant, OnTheRigTheCameraRidesLevelOnTheRobotAndStaysPutAtRest) {
   EXPECT_EQ(plant.velocityW(), Vec2::Zero());
   // Under full surge thrust the robot follows the vehicle model alone to within the emulation's
   // tracking error (ch. 3: the largest X error of the full-thrust test is 8 mm, the thesis ~1 cm).
-  Plant alone(vehicleScenario(), model);
+  const io::Scenario alone_sc = vehicleScenario();
+  Plant alone(alone_sc, model);
   double worst = 0.0;
   for (int k = 0; k < 12; ++k) {  // 2.4 s: ~0.9 m, inside the 1.9 m left of the X stroke
     ASSERT_FALSE(plant.advance(Vec4(1, 1, 0, 0), Vec3::Zero(), 0.2));

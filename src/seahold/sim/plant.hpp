@@ -16,7 +16,10 @@ namespace seahold::sim {
 
 class Plant {
  public:
+  /// Keeps references to both: they must outlive the plant (a temporary scenario is refused).
   Plant(const io::Scenario& scenario, const vehicle::VehicleModel& model);
+  Plant(io::Scenario&&, const vehicle::VehicleModel&) = delete;
+  Plant(const io::Scenario&, vehicle::VehicleModel&&) = delete;
 
   /// Pose and velocity of what carries the camera: the vehicle, or the robot (level, at the
   /// rig's height) whose x, y follow the model.
