@@ -9,6 +9,7 @@
 #include "seahold/experiments/tracker_study.hpp"
 #include "seahold/experiments/tracker_study/photo_sequence.hpp"
 #include "seahold/experiments/tracker_study/pipelines.hpp"
+#include "seahold/experiments/tracker_study/rendered_sequence.hpp"
 #include "seahold/io/data_paths.hpp"
 
 namespace seahold::experiments {
@@ -28,7 +29,7 @@ WaterOptions clearWater() {
 TEST(PhotoSequence, TruthAgreesWithTheRenderedFrames) {
   // The camera moves 5 px right and 3 px down over the photograph: the scene moves 5 px left and
   // 3 px up in the image, and the truth says so.
-  const PhotoSequence seq(gravel(), {320, 240}, clearWater());
+  const PhotoSequence seq(gravel(), clearWater());
   const PhotoMotion::Pose p0{}, p1{.t = Vec2(5.0, 3.0)};
   const Mat3 H = seq.truth(p0, p1);
   EXPECT_NEAR(H(0, 2), -5.0, 1e-12);
@@ -46,7 +47,7 @@ TEST(PhotoSequence, TruthAgreesWithTheRenderedFrames) {
 }
 
 TEST(PhotoSequence, RollTruthIsARotationAboutTheFrameCentre) {
-  const PhotoSequence seq(gravel(), {320, 240}, clearWater());
+  const PhotoSequence seq(gravel(), clearWater());
   const Mat3 H = seq.truth({}, PhotoMotion::Pose{.theta = 0.3});
   const Vec3 c(159.5, 119.5, 1.0);
   EXPECT_NEAR(((H * c).hnormalized() - c.hnormalized()).norm(), 0.0, 1e-9);
@@ -55,7 +56,25 @@ TEST(PhotoSequence, RollTruthIsARotationAboutTheFrameCentre) {
 
 TEST(PhotoSequence, RefusesATooSmallPhotograph) {
   const cv::Mat small(100, 100, CV_8UC1, cv::Scalar(0));
-  EXPECT_THROW(PhotoSequence(small, cv::Size(320, 240)), InputError);
+  EXPECT_THROW(PhotoSequence{small}, InputError);
+}
+
+TEST(RenderedSequence, TruthFollowsTheSeabedPoints) {
+  // The renderer's own truth (the seabed point under a pixel, projected) against the study's.
+  const RenderedSequence seq(scene::RenderOptions{});
+  const PhotoMotion::Pose p0{}, p1{.t = Vec2(20.0, -10.0), .theta = 0.2, .scale = 1.1, .tilt = Vec2(1e-4, 0.0)};
+  const Mat3 H = seq.truth(p0, p1);
+  const auto& r = seq.cameraPose(p0);
+  const auto& q = seq.cameraPose(p1);
+  const scene::Renderer& renderer = seq.renderer();
+  for (const Vec2& px : {Vec2(100, 100), Vec2(400, 150), Vec2(256, 400)}) {
+    const auto P = renderer.seabedPointAtPixel(r, px);
+    ASSERT_TRUE(P);
+    const auto p = renderer.project(q, *P);
+    ASSERT_TRUE(p);
+    EXPECT_NEAR(((H * px.homogeneous()).hnormalized() - *p).norm(), 0.0, 1e-6);
+  }
+  EXPECT_NEAR(q.t.z(), -0.11, 1e-12);  // 10 % higher over the seabed 1.1 m down
 }
 
 TEST(TransferError, IsTheDisplacementOfAShift) {
@@ -72,7 +91,7 @@ TEST(TrackerStudy, QuickRunScoresEveryPipelineOnEverySequence) {
   const auto dir = std::filesystem::temp_directory_path() / "seahold_tracker_study_test";
   std::filesystem::remove_all(dir);
   const auto report = reproduceTrackerStudy({.out_dir = dir, .quick = true, .jobs = 2});
-  ASSERT_EQ(report.rows.size(), 15u);  // 3 photographs x 5 motions
+  ASSERT_EQ(report.rows.size(), 20u);  // (3 photographs + the rendered seabed) x 5 motions
   for (const auto& r : report.rows) {
     ASSERT_EQ(r.scores.size(), 4u);
     for (const auto& s : r.scores) {

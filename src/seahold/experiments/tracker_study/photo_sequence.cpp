@@ -52,8 +52,19 @@ std::vector<PhotoMotion> studyMotions(int frames) {
   return motions;
 }
 
-PhotoSequence::PhotoSequence(cv::Mat photo, cv::Size frame_size, WaterOptions water)
-    : frame_size_(frame_size), water_(water) {
+camera::Intrinsics photoCamera() {
+  camera::Intrinsics K;
+  K.alpha_x = K.alpha_y = 400.0;
+  K.width = 320;
+  K.height = 240;
+  K.x0 = 0.5 * (K.width - 1);
+  K.y0 = 0.5 * (K.height - 1);
+  return K;
+}
+
+PhotoSequence::PhotoSequence(cv::Mat photo, WaterOptions water)
+    : frame_size_(photoCamera().width, photoCamera().height), water_(water) {
+  const cv::Size frame_size = frame_size_;
   if (photo.empty() || photo.type() != CV_8UC1)
     throw InputError("photograph", "image", photo.empty() ? "empty" : "not 8-bit grey", "an 8-bit grey image");
   const double half_diag = 0.5 * std::hypot(frame_size.width, frame_size.height);

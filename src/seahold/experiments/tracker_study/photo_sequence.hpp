@@ -18,6 +18,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "seahold/camera/pinhole.hpp"
 #include "seahold/core/random.hpp"
 #include "seahold/core/types.hpp"
 
@@ -54,18 +55,31 @@ struct WaterOptions {
 /// roll (1 deg/frame about the optical axis to 59 deg) and altitude (scale +-15 %, 3 deg tilt).
 std::vector<PhotoMotion> studyMotions(int frames);
 
-class PhotoSequence {
+/// A source of study frames with their ground truth.
+class StudySequence {
  public:
-  /// photo: CV_8UC1; frames of frame_size. Throws seahold::InputError if the photograph is too
-  /// small for the frame size.
-  PhotoSequence(cv::Mat photo, cv::Size frame_size, WaterOptions water = {});
-  /// Renders frame k of the motion into `out` (CV_8UC1); deterministic for a given rng state.
-  void render(const PhotoMotion::Pose& pose, cv::Mat& out, Rng& rng) const;
+  virtual ~StudySequence() = default;
+  /// Renders the frame at `pose` into `out` (CV_8UC1); deterministic for a given rng state.
+  virtual void render(const PhotoMotion::Pose& pose, cv::Mat& out, Rng& rng) const = 0;
+  /// The truth: frame-0 pixel -> frame-k pixel, h33 = 1.
+  virtual Mat3 truth(const PhotoMotion::Pose& pose0, const PhotoMotion::Pose& posek) const = 0;
+  virtual camera::Intrinsics camera() const = 0;
+  cv::Size frameSize() const { return {camera().width, camera().height}; }
+};
+
+/// The camera of the photograph sequences: 320 x 240 frames, 400 px focal length, centred.
+camera::Intrinsics photoCamera();
+
+class PhotoSequence final : public StudySequence {
+ public:
+  /// photo: CV_8UC1; frames of photoCamera()'s size. Throws seahold::InputError if the
+  /// photograph is too small for them.
+  explicit PhotoSequence(cv::Mat photo, WaterOptions water = {});
+  void render(const PhotoMotion::Pose& pose, cv::Mat& out, Rng& rng) const override;
+  Mat3 truth(const PhotoMotion::Pose& pose0, const PhotoMotion::Pose& posek) const override;
+  camera::Intrinsics camera() const override { return photoCamera(); }
   /// G: frame pixel -> photograph pixel.
   Mat3 frameToPhoto(const PhotoMotion::Pose& pose) const;
-  /// The truth: frame-0 pixel -> frame-k pixel.
-  Mat3 truth(const PhotoMotion::Pose& pose0, const PhotoMotion::Pose& posek) const;
-  cv::Size frameSize() const { return frame_size_; }
 
  private:
   cv::Mat photo_;  ///< CV_32F albedo in [0, 1]
