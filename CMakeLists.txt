@@ -32,10 +32,14 @@ include(cmake/seahold_module.cmake)
 
 # Modules in data-flow order; each folder defines seahold_<module> and seahold::<module>.
 # SEAHOLD_MODULES restricts the build to some of them (and their tests), for partial builds.
-set(SEAHOLD_ALL_MODULES core vehicle rig camera geometry scene tracking servo io sim experiments)
-set(SEAHOLD_MODULES "${SEAHOLD_ALL_MODULES}" CACHE STRING "Modules to build")
+set(SEAHOLD_ALL_MODULES core environment vehicle rig camera geometry scene tracking servo io sim experiments)
+set(SEAHOLD_MODULES "" CACHE STRING "Modules to build (empty: all of them)")
+set(seahold_modules ${SEAHOLD_MODULES})
+if(NOT seahold_modules)
+  set(seahold_modules ${SEAHOLD_ALL_MODULES})
+endif()
 foreach(module ${SEAHOLD_ALL_MODULES})
-  if(module IN_LIST SEAHOLD_MODULES AND EXISTS ${CMAKE_SOURCE_DIR}/src/seahold/${module}/CMakeLists.txt)
+  if(module IN_LIST seahold_modules AND EXISTS ${CMAKE_SOURCE_DIR}/src/seahold/${module}/CMakeLists.txt)
     add_subdirectory(src/seahold/${module})
   endif()
 endforeach()

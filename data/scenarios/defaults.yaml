@@ -39,7 +39,12 @@ target:
   points: [[0.25, 0.25, 3.0], [0.25, -0.25, 3.0], [-0.25, -0.25, 3.0], [-0.25, 0.25, 3.0], [0.5, 0.1, 3.0]]
   slope_deg: 0.0             # (6.30): points rotated about the camera Y axis by this angle
   slope_centre_z: 3.0        # ... after being put in Z = 0, then moved to Z = slope_centre_z
-current: [-0.2, -0.1, -0.1]  # sea current in the Earth frame (X_c, Y_c, Z_c), m/s (2.28)
+current: [-0.2, -0.1, -0.1]  # sea current in the Earth frame (X_c, Y_c, Z_c), m/s (2.28), constant; or a map:
+  #   {model: step, from: [..], to: [..], start: s} | {model: ramp, from, to, start, duration}
+  #   {model: gauss-markov, speed: GM, azimuth_deg: GM, elevation_deg: GM}, GM = {mean, tau_s, sd, min, max}
+  #   {model: profile, file: CSV (data/currents), station_depth_m, variation: {tau_s, sd},
+  #    tide: {flood_azimuth_deg, ebb_azimuth_deg, constituents: [{name, amplitude_mps, phase_deg, period_h}]}}
+  # (io/current_reader.hpp; presets angus-gm-current, angus-profile-current)
 initial:
   eta: [0, 0, 0, 0, 0, 0]    # x y z (m), roll pitch yaw (deg)
   nu: [0, 0, 0, 0, 0, 0]     # u v w (m/s), p q r (deg/s)

@@ -8,6 +8,7 @@
 #include "seahold/io/data_paths.hpp"
 #include "seahold/io/file_names.hpp"
 #include "seahold/io/image_file.hpp"
+#include "seahold/io/current_reader.hpp"
 #include "seahold/io/scenario_reader.hpp"
 #include "seahold/io/yaml_tree.hpp"
 
@@ -174,7 +175,8 @@ Scenario loadScenario(const ScenarioRequest& request) {
   if (std::abs(sc.slope_deg) >= 90) r.fail("target.slope_deg", std::to_string(sc.slope_deg), "an angle in (-90, 90) degrees");
   sc.slope_centre_z = r.positive("target.slope_centre_z");
 
-  sc.current_W = r.vec3("current");
+  sc.current = parseCurrent(r);
+  sc.current_W = sc.current.nominal();
   const Vec6 eta_file = r.vec6("initial.eta");
   sc.eta0 = eta_file;
   sc.eta0.tail<3>() *= M_PI / 180.0;

@@ -18,6 +18,7 @@
 
 #include "seahold/camera/pinhole.hpp"
 #include "seahold/core/types.hpp"
+#include "seahold/environment/current.hpp"
 #include "seahold/io/camera_file.hpp"  // loadCameraFile
 #include "seahold/io/faults.hpp"       // Fault, FaultType
 
@@ -103,7 +104,8 @@ struct Scenario {
   std::vector<Vec3> target_points;  ///< in the desired camera frame, m
   double slope_deg = 0.0;
   double slope_centre_z = 3.0;
-  Vec3 current_W = Vec3::Zero();
+  environment::CurrentSpec current;  ///< the sea current model (environment/current.hpp)
+  Vec3 current_W = Vec3::Zero();     ///< its nominal value: the constant, or the model at t = 0 at its means
   Vec6 eta0 = Vec6::Zero();  ///< radians inside (degrees in the file)
   Vec6 nu0 = Vec6::Zero();
   ControlConfig control;

@@ -55,6 +55,8 @@ std::string keyText(const YAML::Node& key, const std::string& source, const std:
 
 }  // namespace
 
+bool isFreeFormKey(const std::string& path) { return path == "current"; }
+
 std::string LayeredYaml::originOf(const std::string& key) const {
   std::string k = key;
   while (true) {
@@ -78,6 +80,10 @@ void checkAgainstSchema(const YAML::Node& overlay, const YAML::Node& schema, con
       throw InputError(source, path, "(unknown key)", "one of the keys [" + known + "]");
     }
     const YAML::Node& value = kv.second;
+    if (isFreeFormKey(path)) {
+      if (!value.IsSequence() && !value.IsMap()) throw InputError(source, path, text(value), "a list or a map");
+      continue;
+    }
     if (expected.IsMap()) {
       checkAgainstSchema(value, expected, source, path);
     } else if (expected.IsSequence()) {
@@ -125,6 +131,7 @@ void applySet(LayeredYaml& into, const std::string& expression, const YAML::Node
   YAML::Node schemaNode = schema;
   YAML::Node node = into.root;
   std::string path;
+  bool free_form = false;  // inside a key whose reader checks its content
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string& part = parts[i];
     const bool last = i + 1 == parts.size();
@@ -149,6 +156,19 @@ void applySet(LayeredYaml& into, const std::string& expression, const YAML::Node
       throw InputError("--set", key, part, "a key only inside a map (" + (path.empty() ? "the scenario" : path) + " is " + shapeName(node) + ")");
     const YAML::Node& schemaView = schemaNode;
     const YAML::Node expected = schemaView.IsMap() ? schemaView[part] : YAML::Node();
+    if (free_form) {
+      path = join(path, part);
+      if (!node[part].IsDefined() && !last)
+        throw InputError("--set", key, part, "a key that exists in " + path.substr(0, path.rfind('.')));
+      if (last) {
+        YAML::Node wrapper(YAML::NodeType::Map);
+        wrapper[part] = value;
+        mergeLayer(into, wrapper, "--set", path.substr(0, path.rfind('.')));
+        return;
+      }
+      node.reset(node[part]);
+      continue;
+    }
     if (!expected.IsDefined()) {
       std::string known;
       if (schemaView.IsMap())
@@ -168,6 +188,7 @@ void applySet(LayeredYaml& into, const std::string& expression, const YAML::Node
     }
     node.reset(node[part]);
     schemaNode.reset(expected);
+    free_form = isFreeFormKey(path);
   }
 }
 

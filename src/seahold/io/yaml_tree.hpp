@@ -23,6 +23,8 @@ struct LayeredYaml {
 
 /// Checks overlay's keys and shapes against schema (maps must be maps, sequences sequences,
 /// scalars scalars; a null schema value accepts a scalar). Throws InputError naming source.
+/// A top-level key of freeFormKeys() (`current`: a list or a map) is checked only for being a
+/// list or a map: its own reader checks the rest.
 void checkAgainstSchema(const YAML::Node& overlay, const YAML::Node& schema, const std::string& source,
                         const std::string& prefix = "");
 
@@ -33,6 +35,9 @@ void mergeLayer(LayeredYaml& into, const YAML::Node& overlay, const std::string&
 /// Applies "a.b.2=value" (value parsed as YAML; a number index addresses a sequence element)
 /// to the tree. Throws InputError for a malformed expression or an index out of range.
 void applySet(LayeredYaml& into, const std::string& expression, const YAML::Node& schema);
+
+/// Top-level keys whose content its reader checks (io/current_reader.hpp): {"current"}.
+bool isFreeFormKey(const std::string& path);
 
 /// The node at a dotted path, or an undefined node.
 YAML::Node lookup(const YAML::Node& root, const std::string& dotted);

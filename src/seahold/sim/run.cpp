@@ -86,6 +86,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   Correspondences previous, calibrated;  // the last observation; a re-normalised copy
   bool have_previous = false, have_desired = false;
   HoldPolicy hold(ctl.Ts);  // the command of a period without a fresh measurement
+  environment::Current current(sc.current, Rng::stream(sc.seed, "current"));
   const Correspondences none;
 
   for (long k = 0; !stop; ++k) {
@@ -96,6 +97,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     const vehicle::VehicleState& state = plant.state();
     record(t, state.eta);
     const ActiveFaults af = faults.at(t);
+    const Vec3 current_W = current.at(t, state.eta(2));  // held over the period (A13)
 
     // Sensor: the camera's view of the target at the true pose; nothing for a dropped frame.
     const Correspondences* seen = nullptr;
@@ -182,7 +184,8 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
                         .e = control.e,
                         .n_features = obs.num_visible,
                         .fault = af.any,
-                        .fresh_measurement = fresh},
+                        .fresh_measurement = fresh,
+                        .current_W = current_W},
                        folder->row);
       folder->timeseries.row(folder->row);
       for (std::size_t i = 0; i < obs.size(); ++i) {
@@ -202,7 +205,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     if (stop || t + T > sc.duration * (1.0 + 1e-9) + 1e-9) break;
 
     // Plant: one control period under the held thrust.
-    if (auto failure = plant.advance(U, sc.current_W, T)) {
+    if (auto failure = plant.advance(U, current_W, T)) {
       stop = StopEvent{Status::Diverged, fmt::format("{} at t = {:.1f} s", *failure, t)};
     }
     t += T;

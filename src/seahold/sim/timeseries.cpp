@@ -27,6 +27,8 @@ const std::vector<std::pair<std::string, Getter>>& columns() {
     c.emplace_back("n_features", [](const TimeseriesRow& r) { return double(r.n_features); });
     c.emplace_back("fault", [](const TimeseriesRow& r) { return r.fault ? 1.0 : 0.0; });
     c.emplace_back("fresh_measurement", [](const TimeseriesRow& r) { return r.fresh_measurement ? 1.0 : 0.0; });
+    const char* current[] = {"current_x_mps", "current_y_mps", "current_z_mps"};
+    for (int i = 0; i < 3; ++i) c.emplace_back(current[i], [i](const TimeseriesRow& r) { return r.current_W[i]; });
     return c;
   }();
   return table;

@@ -18,6 +18,7 @@ struct TimeseriesRow {
   int n_features = 0;       ///< features in view
   bool fault = false;       ///< a fault of the scenario was active
   bool fresh_measurement = false;  ///< a new measurement reached the law
+  Vec3 current_W = Vec3::Zero();   ///< the sea current acting over the period, Earth frame
 };
 
 /// The column names, units in the names, in file order.

@@ -1,0 +1,3 @@
+seahold_module(environment
+  SOURCES gauss_markov.cpp current_profile.cpp current.cpp
+  DEPS seahold::core fmt::fmt)
