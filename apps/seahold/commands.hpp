@@ -13,6 +13,7 @@ const std::atomic<bool>& stopRequested();
 void registerRunCommand(CLI::App& app);
 void registerPresetsCommand(CLI::App& app);
 void registerSweepCommand(CLI::App& app);
+void registerStudyCommand(CLI::App& app);
 void registerReproduceCommand(CLI::App& app);
 void registerRenderCommand(CLI::App& app);
 void registerTrackCommand(CLI::App& app);

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   app::registerRunCommand(cli);
   app::registerPresetsCommand(cli);
   app::registerSweepCommand(cli);
+  app::registerStudyCommand(cli);
   app::registerReproduceCommand(cli);
   app::registerRenderCommand(cli);
   app::registerTrackCommand(cli);

@@ -46,15 +46,19 @@ std::vector<std::string> splitOn(const std::string& s, char sep) {
 constexpr std::size_t kMaxValues = 100000;
 constexpr std::size_t kMaxPoints = 100000;
 
+}  // namespace
+
 std::vector<std::string> resultColumns(const std::vector<GridAxis>& axes) {
   std::vector<std::string> cols;
   for (const auto& a : axes) cols.push_back(a.key);
   for (const char* c : {"status", "on_station", "settling_time_s", "final_x_m", "final_y_m", "final_z_m",
                         "final_roll_deg", "final_pitch_deg", "final_yaw_deg", "max_excursion_m", "limit_cycle_m",
-                        "drift_mps", "min_features", "sim_time_s", "stop_reason"})
+                        "drift_mps", "min_features", "saturated_fraction", "sim_time_s", "stop_reason"})
     cols.push_back(c);
   return cols;
 }
+
+namespace {
 
 std::vector<std::string> resultCells(const std::vector<double>& values, const sim::Outcome& o) {
   std::vector<std::string> cells;
@@ -66,6 +70,7 @@ std::vector<std::string> resultCells(const std::vector<double>& values, const si
     for (int k = 0; k < 3; ++k) cells.push_back(v ? io::formatNumber((*v)[k]) : "");
   for (double v : {o.max_excursion_m, o.limit_cycle_m, o.drift_mps}) cells.push_back(io::formatNumber(v));
   cells.push_back(std::to_string(o.min_features));
+  cells.push_back(io::formatNumber(o.saturated_fraction));
   cells.push_back(io::formatNumber(o.sim_time_s));
   cells.push_back("\"" + o.stop_reason + "\"");
   return cells;

@@ -60,6 +60,9 @@ struct SweepResult {
   double wall_time_s = 0.0;
 };
 
+/// The columns of results.csv: the axes' keys, then the figures of merit.
+std::vector<std::string> resultColumns(const std::vector<GridAxis>& axes);
+
 /// All combinations, first axis slowest. Throws InputError for more than 100000 in all.
 std::vector<std::vector<double>> gridPoints(const std::vector<GridAxis>& axes);
 

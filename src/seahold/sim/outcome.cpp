@@ -260,6 +260,7 @@ std::string summaryJson(const Outcome& o, const std::string& scenario_name) {
   j["limit_cycle_m"] = o.limit_cycle_m;
   j["drift_mps"] = o.drift_mps;
   j["min_features"] = o.min_features;
+  j["saturated_fraction"] = o.saturated_fraction;
   j["steps"] = o.steps;
   j["sim_time_s"] = o.sim_time_s;
   j["wall_time_s"] = o.wall_time_s;

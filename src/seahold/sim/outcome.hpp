@@ -73,6 +73,7 @@ struct Outcome {
   double limit_cycle_m = 0.0;
   double drift_mps = 0.0;        ///< largest |slope| of position over the final window
   int min_features = 0;
+  double saturated_fraction = 0.0;  ///< of the control periods, with a thruster input at |U_i| >= 1
   long steps = 0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;

@@ -87,6 +87,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   bool have_previous = false, have_desired = false;
   HoldPolicy hold(ctl.Ts);  // the command of a period without a fresh measurement
   environment::Current current(sc.current, Rng::stream(sc.seed, "current"));
+  long saturated_periods = 0, periods = 0;
   const Correspondences none;
 
   for (long k = 0; !stop; ++k) {
@@ -168,6 +169,8 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     }
     if (no_command) stop = StopEvent{Status::Lost, fmt::format("no command at t = {:.1f} s: {}", t, *no_command)};
     const vehicle::ThrusterCommand thrust = vehicle::thrusterMapping(control.demand, {.saturate = ctl.saturation});
+    saturated_periods += thrust.U.cwiseAbs().maxCoeff() >= 1.0;
+    ++periods;
     pending.push_back(thrust.U);
     Vec4 U = pending.front();  // the command of `delay` periods ago acts now
     pending.pop_front();
@@ -225,6 +228,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   }
 
   Outcome o = outcome.finish(stop);
+  o.saturated_fraction = periods > 0 ? static_cast<double>(saturated_periods) / static_cast<double>(periods) : 0.0;
   if (traj) traj->min_features = o.min_features;
   o.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   o.realtime_factor = o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0;
