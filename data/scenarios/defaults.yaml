@@ -5,6 +5,9 @@ name: default
 description: "ANGUS 003, 2 1/2 D servoing on five ideal points, current (-0.2, -0.1, -0.1) m/s"
 preset: null                 # the preset this scenario builds on (a name from data/scenarios)
 vehicle: angus003            # a name from data/vehicles or a path to a vehicle file
+sign_velocity: null          # absolute | relative: the surge velocity of a six-d.o.f. model's sign terms
+                             # (B(3,1) = 30 u/|u|, A13); null: the vehicle file's (absolute, the printed model)
+sign_smoothing_mps: null     # > 0: the sign smoothed to tanh(u / this); 0: exact; null: the vehicle file's
 camera: table5.1             # a name from data/cameras or a path to a camera file (width, height 16 to 8192 px)
 plant: vehicle               # vehicle: the model alone | rig: the model carried by the emulated Cartesian rig (ch. 3)
 rig:

@@ -88,6 +88,27 @@ TEST(SixDofModel, HeaveDragTermSignFollowsAbsoluteSurgeAndVanishesAtZero) {
   EXPECT_NEAR(model.forces(eta, nu, Vc_W, kNoThrust).drag[2], -30.0 * 0.4 * 1.0, 1e-9);
 }
 
+TEST(SixDofModel, HeaveDragTermCanFollowTheRelativeSurgeOrASmoothedSign) {
+  SixDofParams p = angusParams();
+  p.sign_velocity = SignVelocity::Relative;
+  const Vec6 eta = Vec6::Zero();
+  const Vec3 Vc_W(-0.5, 0, 0);  // u~ = u + 0.5
+  Vec6 nu = Vec6::Zero();
+  const double f = 0.5 * (0.5 + 0.6);  // u~ (|u~| + D_u) at u = 0
+  // At u = 0 the flow through the thrusters is u~ = 0.5 > 0: the sign term acts in full.
+  EXPECT_NEAR(SixDofModel(p).forces(eta, nu, Vc_W, kNoThrust).drag[2], 30.0 * f, 1e-9);
+  nu[0] = -0.1;  // u < 0 but u~ = 0.4 > 0: no flip
+  EXPECT_NEAR(SixDofModel(p).forces(eta, nu, Vc_W, kNoThrust).drag[2], 30.0 * 0.4 * 1.0, 1e-9);
+  // Smoothed: tanh(u / eps) of the absolute surge, continuous through u = 0.
+  p.sign_velocity = SignVelocity::Absolute;
+  p.sign_smoothing_mps = 0.05;
+  nu[0] = 0.02;
+  const double g = 0.52 * (0.52 + 0.6);
+  EXPECT_NEAR(SixDofModel(p).forces(eta, nu, Vc_W, kNoThrust).drag[2], 30.0 * std::tanh(0.4) * g, 1e-9);
+  p.sign_smoothing_mps = -1.0;
+  EXPECT_TRUE(p.validate().has_value());
+}
+
 // A vehicle drifting with the current has no velocity relative to the water: with zero
 // rates and no thrust it feels exactly what a vehicle at rest in still water feels.
 TEST(SixDofModel, CurrentActsOnlyThroughTheRelativeVelocity) {

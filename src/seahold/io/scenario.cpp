@@ -175,6 +175,13 @@ Scenario loadScenario(const ScenarioRequest& request) {
   if (std::abs(sc.slope_deg) >= 90) r.fail("target.slope_deg", std::to_string(sc.slope_deg), "an angle in (-90, 90) degrees");
   sc.slope_centre_z = r.positive("target.slope_centre_z");
 
+  if (const YAML::Node n = r.node("sign_velocity"); !n.IsNull()) {
+    const std::string v = r.text("sign_velocity");
+    if (v == "absolute") sc.sign_velocity = vehicle::SignVelocity::Absolute;
+    else if (v == "relative") sc.sign_velocity = vehicle::SignVelocity::Relative;
+    else r.fail("sign_velocity", v, "absolute, relative or null (the vehicle file's)");
+  }
+  if (!r.node("sign_smoothing_mps").IsNull()) sc.sign_smoothing_mps = r.nonNegative("sign_smoothing_mps");
   sc.current = parseCurrent(r);
   sc.current_W = sc.current.nominal();
   const Vec6 eta_file = r.vec6("initial.eta");

@@ -19,6 +19,7 @@
 #include "seahold/camera/pinhole.hpp"
 #include "seahold/core/types.hpp"
 #include "seahold/environment/current.hpp"
+#include "seahold/vehicle/six_dof_model.hpp"
 #include "seahold/io/camera_file.hpp"  // loadCameraFile
 #include "seahold/io/faults.hpp"       // Fault, FaultType
 
@@ -104,6 +105,8 @@ struct Scenario {
   std::vector<Vec3> target_points;  ///< in the desired camera frame, m
   double slope_deg = 0.0;
   double slope_centre_z = 3.0;
+  std::optional<vehicle::SignVelocity> sign_velocity;  ///< overrides the vehicle file's (A13)
+  std::optional<double> sign_smoothing_mps;             ///< overrides the vehicle file's
   environment::CurrentSpec current;  ///< the sea current model (environment/current.hpp)
   Vec3 current_W = Vec3::Zero();     ///< its nominal value: the constant, or the model at t = 0 at its means
   Vec6 eta0 = Vec6::Zero();  ///< radians inside (degrees in the file)

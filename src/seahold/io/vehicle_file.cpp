@@ -1,5 +1,7 @@
 #include "seahold/io/vehicle_file.hpp"
 
+#include "seahold/io/scenario.hpp"
+
 #include <cmath>
 #include <set>
 #include <string>
@@ -37,6 +39,8 @@ class Reader {
       }
     }
   }
+
+  bool has(const std::string& key) const { return static_cast<bool>(root_[key]); }
 
   YAML::Node required(const std::string& key) const {
     const YAML::Node n = root_[key];
@@ -97,7 +101,7 @@ class Reader {
 
 SixDofParams readSixDof(const Reader& in) {
   in.allowOnly({"model", "name", "description", "M", "B0", "B_sign_u", "D", "E0", "E_u", "E_v", "E_r",
-                "F0", "F_u", "F_v", "F_r", "W", "B", "H"});
+                "F0", "F_u", "F_v", "F_r", "W", "B", "H", "sign_velocity", "sign_smoothing_mps"});
   SixDofParams p;
   p.M = in.matrix<6, 6>("M", true);
   p.B0 = in.matrix<6, 6>("B0", true);
@@ -114,6 +118,10 @@ SixDofParams readSixDof(const Reader& in) {
   p.W = in.number("W");
   p.B = in.number("B");
   p.H = in.number("H");
+  const std::string sign = in.string("sign_velocity", false);
+  if (sign == "relative") p.sign_velocity = vehicle::SignVelocity::Relative;
+  else if (!sign.empty() && sign != "absolute") in.fail("sign_velocity", sign, "absolute or relative");
+  if (in.has("sign_smoothing_mps")) p.sign_smoothing_mps = in.number("sign_smoothing_mps");
   in.check(p.validate());  // names entries from 0 as M[i][j], like the reader
   return p;
 }
@@ -152,6 +160,15 @@ vehicle::VehicleDescription readVehicleFile(const std::filesystem::path& path) {
     in.fail("model", model, "six_dof or surge_sway");
   }
   return d;
+}
+
+std::unique_ptr<vehicle::VehicleModel> loadScenarioVehicle(const Scenario& sc) {
+  vehicle::VehicleDescription d = readVehicleFile(sc.vehicle_file);
+  if (auto* p = std::get_if<vehicle::SixDofParams>(&d.params)) {
+    if (sc.sign_velocity) p->sign_velocity = *sc.sign_velocity;
+    if (sc.sign_smoothing_mps) p->sign_smoothing_mps = *sc.sign_smoothing_mps;
+  }
+  return vehicle::makeVehicleModel(d);
 }
 
 std::unique_ptr<vehicle::VehicleModel> loadVehicleFile(const std::filesystem::path& path) {

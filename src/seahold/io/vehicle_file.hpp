@@ -29,4 +29,8 @@ vehicle::VehicleDescription readVehicleFile(const std::filesystem::path& path);
 /// readVehicleFile, then the model it describes.
 std::unique_ptr<vehicle::VehicleModel> loadVehicleFile(const std::filesystem::path& path);
 
+struct Scenario;
+/// The scenario's vehicle file with the scenario's overrides (sign_velocity, sign_smoothing_mps).
+std::unique_ptr<vehicle::VehicleModel> loadScenarioVehicle(const Scenario& sc);
+
 }  // namespace seahold::io

@@ -42,7 +42,7 @@ struct RunFolder {
 
 Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const auto model = io::loadVehicleFile(sc.vehicle_file);
+  const auto model = io::loadScenarioVehicle(sc);
   const io::ControlConfig& ctl = sc.control;
   const bool tracked = sc.sensor == io::Sensor::Images;
 

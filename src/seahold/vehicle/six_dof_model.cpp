@@ -57,6 +57,8 @@ std::optional<ParameterProblem> SixDofParams::validate() const {
   const double rcond = Eigen::PartialPivLU<Mat6>(M).rcond();
   if (!(rcond > 1e-12)) return ParameterProblem{"M", "rcond " + str(rcond), "an invertible mass matrix"};
   if (!std::isfinite(W) || !(W > 0.0)) return ParameterProblem{"W", str(W), "a positive weight in N"};
+  if (!std::isfinite(sign_smoothing_mps) || sign_smoothing_mps < 0.0)
+    return ParameterProblem{"sign_smoothing_mps", str(sign_smoothing_mps), "a speed >= 0 (0: the exact sign)"};
   if (!std::isfinite(B) || !(B > 0.0)) return ParameterProblem{"B", str(B), "a positive buoyancy in N"};
   if (!std::isfinite(H) || !(H >= 0.0))
     return ParameterProblem{"H", str(H), "a non-negative metacentric height in m"};
@@ -104,7 +106,9 @@ SixDofForces SixDofModel::forces(const Vec6& eta, const Vec6& nu, const Vec3& Vc
   const double u = nu[0], v = nu[1], r = nu[5];
   const Vec4 absU = U.cwiseAbs();
   SixDofForces out;
-  out.drag = P.B0 * f + sgn(u) * (P.B_sign_u * f);
+  const double u_sign = P.sign_velocity == SignVelocity::Relative ? nu_tilde[0] : u;
+  const double s = P.sign_smoothing_mps > 0.0 ? std::tanh(u_sign / P.sign_smoothing_mps) : sgn(u_sign);
+  out.drag = P.B0 * f + s * (P.B_sign_u * f);
   out.coriolis = coriolisVector(P.M, nu);
   out.restoring = restoring(trig, P.W, P.B, P.H);
   out.thrust = P.E0 * U + u * (P.E_u * U) + v * (P.E_v * U) + r * (P.E_r * U) + P.F0 * absU +

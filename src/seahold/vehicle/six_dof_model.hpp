@@ -4,7 +4,9 @@
 //   M nu_dot = B(nu) [nu~_i (|nu~_i| + D_i)]_i + C(nu) + g(eta) + E(nu) U + F(nu) |U|   (2.31)
 //
 //   nu~   = [u-u_c, v-v_c, w-w_c, p, q, r], body current [u_c v_c w_c] = J1^T Vc_W (2.28);
-//   B(nu) = B0 + sgn(u) B_sign_u, sgn(0) = 0 (ANGUS: B(3,1) = 30 u/|u|), absolute surge u (A13);
+//   B(nu) = B0 + sgn(u) B_sign_u, sgn(0) = 0 (ANGUS: B(3,1) = 30 u/|u|), absolute surge u (A13)
+//           (or the relative u~, or tanh(u / eps), by the vehicle file's sign_velocity and
+//           sign_smoothing_mps);
 //   E(nu) = E0 + u E_u + v E_v + r E_r, F(nu) = F0 + u F_u + v F_v + r F_r, absolute u, v, r
 //           (A13); |U| is taken element-wise;
 //   C(nu) (2.34), built from the entries of M:
@@ -35,6 +37,10 @@ namespace seahold::vehicle {
 
 /// The parameters of (2.31). Defaults are zero: a usable parameter set comes from a vehicle
 /// file (data/vehicles/angus003.yaml for ANGUS 003).
+/// The surge velocity that the sign terms B_sign_u use (SPEC A13): the printed model's absolute
+/// u, or the relative u~ = u - u_c (the flow through the thrusters).
+enum class SignVelocity { Absolute, Relative };
+
 struct SixDofParams {
   Mat6 M = Mat6::Zero();
   Mat6 B0 = Mat6::Zero();
@@ -45,6 +51,9 @@ struct SixDofParams {
   double W = 0.0;  ///< weight, N
   double B = 0.0;  ///< buoyancy, N
   double H = 0.0;  ///< metacentric height, m
+  SignVelocity sign_velocity = SignVelocity::Absolute;
+  /// > 0: sgn(u) is smoothed to tanh(u / sign_smoothing_mps); 0: the exact sign (sgn(0) = 0).
+  double sign_smoothing_mps = 0.0;
 
   /// Every entry finite; M invertible with a positive diagonal; D >= 0; the diagonal of B0
   /// non-positive (drag opposes motion); W > 0, B > 0, H >= 0. The first problem found.
