@@ -29,7 +29,10 @@ std::optional<std::string> TrackerOptions::validate() const {
 SelectionOptions TrackerOptions::selection() const {
   return {.max_features = max_features,
           .window = window,
+          .block = selection_block,
           .min_distance = min_distance,
+          .grid = grid,
+          .per_cell = per_cell,
           .quality_level = quality_level,
           .min_eigen = min_eigen,
           .border = 2};

@@ -25,7 +25,10 @@ struct TrackerOptions {
   int max_features = 20;        ///< N of R4.1 (20 in the thesis)
   int window = 21;              ///< odd, 7..25 px (R4.4); 13 in the ch. 5 experiments
   int levels = 1;               ///< pyramid levels (R4.5); 1 = the thesis's tracker
+  int selection_block = 3;      ///< odd side of the Shi-Tomasi scoring block, 3..window (selection.hpp)
   double min_distance = 10.0;   ///< px between two selected features
+  int grid = 0;                 ///< > 0: at most per_cell features in each of grid x grid cells
+  int per_cell = 0;             ///< 0: ceil(max_features / grid^2)
   double quality_level = 0.01;  ///< selection threshold relative to the best lambda_min
   double min_eigen = 5.0;       ///< (grey/px)^2: below it a window has no texture
   int max_iterations = 20;      ///< of (5.7), per level
