@@ -127,6 +127,21 @@ TEST(Scenario, RendererOptionsAreRangeCheckedByKey) {
   EXPECT_EQ(refusal("seabed:\n  type: image\n  texture_image: /nonexistent.png\n").key(), "seabed.texture_image");
 }
 
+TEST(Scenario, TrackerSelectionKeysAreCheckedByKey) {
+  const Scenario sc = loadScenario({.sets = {"tracker.selection_block=5", "tracker.min_distance=12.5", "tracker.grid=4"}});
+  EXPECT_EQ(sc.tracker.selection_block, 5);
+  EXPECT_DOUBLE_EQ(sc.tracker.min_distance, 12.5);
+  EXPECT_EQ(sc.tracker.grid, 4);
+  EXPECT_EQ(refusal("tracker:\n  selection_block: 4\n").key(), "tracker.selection_block");   // even
+  EXPECT_EQ(refusal("tracker:\n  selection_block: 1\n").key(), "tracker.selection_block");   // too small
+  EXPECT_EQ(refusal("tracker:\n  window: 13\n  selection_block: 15\n").key(), "tracker.selection_block");  // > window
+  EXPECT_EQ(refusal("tracker:\n  selection_block: 3.5\n").key(), "tracker.selection_block");
+  EXPECT_EQ(refusal("tracker:\n  min_distance: -1\n").key(), "tracker.min_distance");
+  EXPECT_EQ(refusal("tracker:\n  min_distance: .nan\n").key(), "tracker.min_distance");
+  EXPECT_EQ(refusal("tracker:\n  grid: -2\n").key(), "tracker.grid");
+  EXPECT_EQ(refusal("tracker:\n  features: 0\n").key(), "tracker.features");
+}
+
 TEST(Scenario, CameraImageSizeIsBounded) {
   for (const char* size : {"10", "100000", "15", "8193"}) {
     const fs::path cam = writeTemp(std::string("cam") + size + ".yaml",

@@ -163,6 +163,12 @@ Scenario loadScenario(const ScenarioRequest& request) {
   tk.window = static_cast<int>(r.integer("tracker.window", 7, 25));
   if (tk.window % 2 == 0) r.fail("tracker.window", std::to_string(tk.window), "an odd window size in [7, 25]");
   tk.levels = static_cast<int>(r.integer("tracker.levels", 1, 6));
+  tk.selection_block = static_cast<int>(r.integer("tracker.selection_block", 3, 25));
+  if (tk.selection_block % 2 == 0 || tk.selection_block > tk.window)
+    r.fail("tracker.selection_block", std::to_string(tk.selection_block),
+           "an odd block size from 3 to tracker.window (" + std::to_string(tk.window) + ")");
+  tk.min_distance = r.inRange("tracker.min_distance", 0.0, 1000.0);
+  tk.grid = static_cast<int>(r.integer("tracker.grid", 0, 64));
   tk.x84 = r.boolean("tracker.x84");
   tk.photometric = r.boolean("tracker.photometric");
   sc.video = r.boolean("video");

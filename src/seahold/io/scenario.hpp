@@ -78,6 +78,9 @@ struct TrackerConfig {
   int features = 20;
   int window = 21;
   int levels = 1;
+  int selection_block = 3;    ///< odd side of the Shi-Tomasi scoring block, 3..window
+  double min_distance = 10.0; ///< px between two selected features
+  int grid = 0;               ///< > 0: at most ceil(features / grid^2) features per cell of grid x grid
   bool x84 = true;
   bool photometric = false;
 };

@@ -32,6 +32,9 @@ ImageSensorOptions imageSensorOptions(const io::Scenario& sc) {
   o.tracker.max_features = sc.tracker.features;
   o.tracker.window = sc.tracker.window;
   o.tracker.levels = sc.tracker.levels;
+  o.tracker.selection_block = sc.tracker.selection_block;
+  o.tracker.min_distance = sc.tracker.min_distance;
+  o.tracker.grid = sc.tracker.grid;
   o.tracker.x84 = sc.tracker.x84;
   o.tracker.photometric_normalisation = sc.tracker.photometric;
   return o;
