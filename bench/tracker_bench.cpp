@@ -9,7 +9,10 @@
 // error against the truth of the tracked features after one pass over the sequence.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
@@ -20,12 +23,16 @@
 #include "seahold/core/random.hpp"
 #include "seahold/geometry/homography.hpp"
 #include "seahold/geometry/tsai_decomposition.hpp"
+#include "seahold/core/rotation.hpp"
+#include "seahold/io/data_paths.hpp"
+#include "seahold/scene/renderer.hpp"
 #include "seahold/tracking/tracker.hpp"
 
 namespace {
 
 using seahold::Vec2;
 namespace tracking = seahold::tracking;
+namespace scene = seahold::scene;
 namespace geometry = seahold::geometry;
 
 constexpr int kFrames = 30;
@@ -174,23 +181,229 @@ void BM_OpenCvPerception(benchmark::State& state) {
 }
 BENCHMARK(BM_OpenCvPerception)->Arg(1)->Arg(3)->ArgName("levels")->Unit(benchmark::kMicrosecond);
 
+// Selection speed on frame 0 of the sequence: the selector against cv::goodFeaturesToTrack with
+// the same count, blockSize, qualityLevel and minDistance (OpenCV single-threaded, as ours).
+// The selector's time includes its acceptance test (the window's lambda_min of every candidate
+// that passes the distance test); BM_AcceptanceTest gives the cost of one.
 void BM_SeaholdSelection(benchmark::State& state) {
+  cv::setNumThreads(1);
   const auto& seq = sequence();
   tracking::FeatureSelector selector;
-  const tracking::SelectionOptions options{.max_features = kFeatures, .window = kWindow};
+  const tracking::SelectionOptions options{.max_features = static_cast<int>(state.range(0)),
+                                           .window = kWindow,
+                                           .block = static_cast<int>(state.range(1))};
   for (auto _ : state) benchmark::DoNotOptimize(selector.select(seq.frames[0], options).size());
+  state.counters["selected"] = static_cast<double>(selector.select(seq.frames[0], options).size());
 }
-BENCHMARK(BM_SeaholdSelection)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SeaholdSelection)->ArgsProduct({{20, 50}, {3, 5}})->ArgNames({"n", "block"})->Unit(benchmark::kMicrosecond);
 
 void BM_OpenCvGoodFeaturesToTrack(benchmark::State& state) {
+  cv::setNumThreads(1);
   const auto& seq = sequence();
   std::vector<cv::Point2f> corners;
+  const int n = static_cast<int>(state.range(0)), block = static_cast<int>(state.range(1));
   for (auto _ : state) {
-    cv::goodFeaturesToTrack(seq.frames[0], corners, kFeatures, 0.01, 10.0, cv::noArray(), kWindow, false);
+    cv::goodFeaturesToTrack(seq.frames[0], corners, n, 0.01, 10.0, cv::noArray(), block, false);
     benchmark::DoNotOptimize(corners.data());
   }
+  state.counters["selected"] = static_cast<double>(corners.size());
 }
-BENCHMARK(BM_OpenCvGoodFeaturesToTrack)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OpenCvGoodFeaturesToTrack)->ArgsProduct({{20, 50}, {3, 5}})->ArgNames({"n", "block"})->Unit(benchmark::kMicrosecond);
+
+void BM_AcceptanceTest(benchmark::State& state) {
+  const auto& seq = sequence();
+  int u = 100;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracking::minEigenAt(seq.frames[0], u, 200, kWindow));
+    u = u < 400 ? u + 1 : 100;
+  }
+}
+BENCHMARK(BM_AcceptanceTest)->Unit(benchmark::kNanosecond);
+
+// ---- Spread and homography accuracy on rendered seabeds (evidence for the selection defaults).
+//
+// Scenes (scene::Renderer, 512 x 512, ch. 5 camera 1.1 m above a level seabed, 50 % lamp, sensor
+// noise on): scene 0 the procedural gravel, scene 1 the CC0 gravel photograph data/textures/
+// gravel.png (0.6 m a side). Selectors: 0 seahold (block 3 score, window acceptance),
+// 1 cv::goodFeaturesToTrack (blockSize 3, the same count, qualityLevel 0.01, minDistance 10),
+// 2 the window-scored selector (block = window = 21, the earlier default).
+
+const scene::Renderer& seabed(int scene_id) {
+  static std::map<int, std::unique_ptr<scene::Renderer>> cache;
+  auto& r = cache[scene_id];
+  if (!r) {
+    scene::RenderOptions o;
+    if (scene_id == 1) {
+      o.seabed.texture.type = scene::SeabedType::Image;
+      o.seabed.texture.image_path = (seahold::io::dataDir() / "textures" / "gravel.png").string();
+    }
+    r = std::make_unique<scene::Renderer>(o);
+  }
+  return *r;
+}
+
+/// Camera motion of frame k: a slow survey drift (1 mm, 0.5 mm a frame) with a yaw of 0.2 deg a
+/// frame about the optical axis and a 0.5 mm a frame descent.
+seahold::Pose cameraAt(int k) {
+  seahold::Pose p;
+  p.t = seahold::Vec3(1.0e-3 * k, 0.5e-3 * k, 0.5e-3 * k);
+  p.R = seahold::rotationFromThetaU(seahold::Vec3(0, 0, 0.2 * M_PI / 180.0 * k));
+  return p;
+}
+
+constexpr int kRenderedFrames = 40;
+
+const std::vector<cv::Mat>& renderedSequence(int scene_id) {
+  static std::map<int, std::vector<cv::Mat>> cache;
+  auto& frames = cache[scene_id];
+  if (frames.empty()) {
+    seahold::Rng rng(77 + scene_id);
+    for (int k = 0; k < kRenderedFrames; ++k) {
+      cv::Mat f;
+      seabed(scene_id).render(cameraAt(k), f, &rng);
+      frames.push_back(f);
+    }
+  }
+  return frames;
+}
+
+std::vector<Vec2> selectWith(int selector_id, const cv::Mat& img, int n) {
+  std::vector<Vec2> out;
+  if (selector_id == 1) {
+    std::vector<cv::Point2f> corners;
+    cv::goodFeaturesToTrack(img, corners, n, 0.01, 10.0, cv::noArray(), 3, false);
+    for (const auto& c : corners) out.emplace_back(c.x, c.y);
+    return out;
+  }
+  tracking::FeatureSelector selector;
+  const tracking::SelectionOptions options{.max_features = n, .window = kWindow, .block = selector_id == 2 ? kWindow : 3};
+  for (const auto& f : selector.select(img, options)) out.push_back(f.position_px);
+  return out;
+}
+
+/// Median distance from each feature to its nearest neighbour, px.
+double medianSpacing(const std::vector<Vec2>& p) {
+  std::vector<double> d;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double best = 1e300;
+    for (std::size_t j = 0; j < p.size(); ++j)
+      if (j != i) best = std::min(best, (p[i] - p[j]).norm());
+    d.push_back(best);
+  }
+  if (d.empty()) return 0.0;
+  std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
+/// Area of the features' convex hull over the image's area.
+double hullFraction(const std::vector<Vec2>& p, cv::Size size) {
+  if (p.size() < 3) return 0.0;
+  std::vector<cv::Point2f> pts, hull;
+  for (const auto& q : p) pts.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()));
+  cv::convexHull(pts, hull);
+  return cv::contourArea(hull) / size.area();
+}
+
+void BM_SelectionSpread(benchmark::State& state) {
+  const int scene_id = static_cast<int>(state.range(0)), selector_id = static_cast<int>(state.range(1));
+  const int n = static_cast<int>(state.range(2));
+  const cv::Mat& img = renderedSequence(scene_id)[0];
+  std::vector<Vec2> p;
+  for (auto _ : state) {
+    p = selectWith(selector_id, img, n);
+    benchmark::DoNotOptimize(p.data());
+  }
+  state.counters["selected"] = static_cast<double>(p.size());
+  state.counters["spacing_px"] = medianSpacing(p);
+  state.counters["hull"] = hullFraction(p, img.size());
+}
+BENCHMARK(BM_SelectionSpread)
+    ->ArgsProduct({{0, 1}, {0, 1, 2}, {20, 50}})
+    ->ArgNames({"scene", "selector", "n"})
+    ->Unit(benchmark::kMillisecond);
+
+/// Mean transfer error over a 16 x 16 grid of image points of the estimated frame-0 -> frame-k
+/// homography against the truth, px.
+double transferError(const cv::Mat& H, const seahold::Mat3& truth, cv::Size size) {
+  double sum = 0;
+  int n = 0;
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j) {
+      const Eigen::Vector3d p((i + 0.5) * size.width / 16.0, (j + 0.5) * size.height / 16.0, 1.0);
+      const Eigen::Vector3d t = truth * p;
+      const Eigen::Vector3d e(H.at<double>(0, 0) * p.x() + H.at<double>(0, 1) * p.y() + H.at<double>(0, 2),
+                              H.at<double>(1, 0) * p.x() + H.at<double>(1, 1) * p.y() + H.at<double>(1, 2),
+                              H.at<double>(2, 0) * p.x() + H.at<double>(2, 1) * p.y() + H.at<double>(2, 2));
+      sum += (e.head<2>() / e.z() - t.head<2>() / t.z()).norm();
+      ++n;
+    }
+  return sum / n;
+}
+
+// Homography accuracy of the whole pipeline on the rendered sequence: the frame-0 -> frame-k
+// homography fitted (cv::findHomography, least squares, the same for all) to the tracked
+// features, its mean transfer error over the image against the renderer's plane homography.
+// Trackers: selector 0 and 2 feed seahold's Tracker (21 x 21, 1 level, X84 on); selector 1 is
+// the OpenCV pipeline (goodFeaturesToTrack + calcOpticalFlowPyrLK 21 x 21, 1 level). Counters:
+// mean_px over frames 1..39, last_px at frame 39, kept = features tracked to the end.
+void BM_HomographyAccuracy(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const int scene_id = static_cast<int>(state.range(0)), selector_id = static_cast<int>(state.range(1));
+  const int n = static_cast<int>(state.range(2));
+  const auto& frames = renderedSequence(scene_id);
+  const auto& r = seabed(scene_id);
+  double mean = 0, last = 0;
+  int kept = 0;
+  for (auto _ : state) {
+    std::vector<cv::Point2f> first, prev, cur, src, dst;
+    std::vector<unsigned char> alive, status;
+    std::vector<float> err;
+    tracking::Tracker tracker({.max_features = n, .window = kWindow, .selection_block = selector_id == 2 ? kWindow : 3});
+    if (selector_id == 1) {
+      for (const auto& p : selectWith(1, frames[0], n)) first.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+      prev = first;
+      alive.assign(first.size(), 1);
+    } else {
+      tracker.start(frames[0]);
+    }
+    mean = 0;
+    for (int k = 1; k < kRenderedFrames; ++k) {
+      src.clear();
+      dst.clear();
+      if (selector_id == 1) {
+        cv::calcOpticalFlowPyrLK(frames[static_cast<std::size_t>(k - 1)], frames[static_cast<std::size_t>(k)], prev, cur,
+                                 status, err, cv::Size(kWindow, kWindow), 0);
+        for (std::size_t j = 0; j < first.size(); ++j) {
+          alive[j] = alive[j] && status[j];
+          if (!alive[j]) continue;
+          src.push_back(first[j]);
+          dst.push_back(cur[j]);
+        }
+        std::swap(prev, cur);
+      } else {
+        tracker.track(frames[static_cast<std::size_t>(k)]);
+        for (const auto& f : tracker.features()) {
+          if (!f.tracked()) continue;
+          src.emplace_back(static_cast<float>(f.first_px.x()), static_cast<float>(f.first_px.y()));
+          dst.emplace_back(static_cast<float>(f.position_px.x()), static_cast<float>(f.position_px.y()));
+        }
+      }
+      const cv::Mat H = src.size() >= 4 ? cv::findHomography(src, dst, 0) : cv::Mat();
+      const double e = H.empty() ? 1e3 : transferError(H, r.planeHomography(cameraAt(0), cameraAt(k)), frames[0].size());
+      mean += e / (kRenderedFrames - 1);
+      last = e;
+    }
+    kept = static_cast<int>(src.size());
+  }
+  state.counters["mean_px"] = mean;
+  state.counters["last_px"] = last;
+  state.counters["kept"] = kept;
+}
+BENCHMARK(BM_HomographyAccuracy)
+    ->ArgsProduct({{0, 1}, {0, 1, 2}, {20, 40, 60, 80}})
+    ->ArgNames({"scene", "selector", "n"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -55,47 +55,42 @@ const std::vector<SelectedFeature>& FeatureSelector::select(const cv::Mat& img, 
   const int margin = options.window / 2 + 1 + options.border;
   if (n_wanted < 1 || img.cols <= 2 * margin || img.rows <= 2 * margin) return selected_;
 
-  // Block score: lambda_min of the mean of the gradient products over block x block.
-  cv::Sobel(img, dx_, CV_32F, 1, 0, 3, kSobelToPx, 0.0, cv::BORDER_REPLICATE);
-  cv::Sobel(img, dy_, CV_32F, 0, 1, 3, kSobelToPx, 0.0, cv::BORDER_REPLICATE);
-  products_.create(img.size(), CV_32FC3);
-  for (int v = 0; v < img.rows; ++v) {
-    const float* gx = dx_.ptr<float>(v);
-    const float* gy = dy_.ptr<float>(v);
-    float* p = products_.ptr<float>(v);
-    for (int u = 0; u < img.cols; ++u) {
-      p[3 * u] = gx[u] * gx[u];
-      p[3 * u + 1] = gx[u] * gy[u];
-      p[3 * u + 2] = gy[u] * gy[u];
-    }
-  }
-  cv::boxFilter(products_, box_, -1, cv::Size(options.block, options.block), cv::Point(-1, -1), true,
-                cv::BORDER_REPLICATE);
-  score_.create(img.size(), CV_32F);
-  float best = 0.0f;
-  for (int v = 0; v < img.rows; ++v) {
-    const float* p = box_.ptr<float>(v);
-    float* e = score_.ptr<float>(v);
-    for (int u = 0; u < img.cols; ++u) e[u] = minEigen(p[3 * u], p[3 * u + 1], p[3 * u + 2]);
-    if (v >= margin && v < img.rows - margin)
-      for (int u = margin; u < img.cols - margin; ++u) best = std::max(best, e[u]);
-  }
+  // Block score: cv::cornerMinEigenVal (the score of cv::goodFeaturesToTrack), whose Sobel and box
+  // scaling for 8-bit images gives lambda_min * 4 / 255^2 of the mean gradient products over the
+  // block; rescaled to (grey/px)^2. Only the interior, plus the 1-pixel rim the 3x3 local-maximum
+  // test reads, is scored; pixels outside the image come from BORDER_REPLICATE.
+  const cv::Rect inner(margin - 1, margin - 1, img.cols - 2 * margin + 2, img.rows - 2 * margin + 2);
+  const int pad = options.block / 2 + 1;
+  const cv::Rect padded(inner.x - pad, inner.y - pad, inner.width + 2 * pad, inner.height + 2 * pad);
+  cv::cornerMinEigenVal(img(padded & cv::Rect(0, 0, img.cols, img.rows)), score_, options.block, 3,
+                        cv::BORDER_REPLICATE);
+  const cv::Rect in_score(inner.x - std::max(padded.x, 0), inner.y - std::max(padded.y, 0), inner.width, inner.height);
+  const cv::Mat score = score_(in_score);
+  constexpr float kToGreyPx = 255.0f * 255.0f / 4.0f;
+  double best_raw = 0.0;
+  cv::minMaxLoc(score(cv::Rect(1, 1, inner.width - 2, inner.height - 2)), nullptr, &best_raw);
+  const float best = static_cast<float>(best_raw);
   if (!(best > 0.0f)) return selected_;
   const float threshold = static_cast<float>(options.quality_level) * best;
-  cv::dilate(score_, dilated_, cv::Mat());
+  cv::dilate(score, dilated_, cv::Mat());
 
   candidates_.clear();
-  for (int v = margin; v < img.rows - margin; ++v) {
-    const float* e = score_.ptr<float>(v);
-    const float* d = dilated_.ptr<float>(v);
+  for (int y = 1; y < inner.height - 1; ++y) {
+    const float* e = score.ptr<float>(y);
+    const float* d = dilated_.ptr<float>(y);
+    const int v = inner.y + y;
     const unsigned char* m = mask.empty() ? nullptr : mask.ptr<unsigned char>(v);
-    for (int u = margin; u < img.cols - margin; ++u) {
-      if (e[u] > threshold && e[u] == d[u] && (m == nullptr || m[u] != 0)) candidates_.emplace_back(e[u], v * img.cols + u);
+    for (int x = 1; x < inner.width - 1; ++x) {
+      const int u = inner.x + x;
+      if (e[x] > threshold && e[x] == d[x] && (m == nullptr || m[u] != 0)) candidates_.emplace_back(e[x], v * img.cols + u);
     }
   }
-  // Decreasing score; ties by decreasing index, as cv::goodFeaturesToTrack orders them.
-  std::sort(candidates_.begin(), candidates_.end(),
-            [](const auto& l, const auto& r) { return l.first != r.first ? l.first > r.first : l.second > r.second; });
+  // Decreasing score; ties by decreasing index, as cv::goodFeaturesToTrack orders them. A heap:
+  // usually far fewer candidates are examined than there are.
+  const auto later = [](const auto& l, const auto& r) {
+    return l.first != r.first ? l.first < r.first : l.second < r.second;
+  };
+  std::make_heap(candidates_.begin(), candidates_.end(), later);
 
   // Minimum distance: a grid of cells of side min_distance, each a linked list of the positions
   // taken in it, so that a candidate is checked against its 3 x 3 neighbouring cells only.
@@ -135,7 +130,9 @@ const std::vector<SelectedFeature>& FeatureSelector::select(const cv::Mat& img, 
   for (const Vec2& p : existing)
     if (p.allFinite()) take(p);
 
-  for (const auto& [score, index] : candidates_) {
+  for (auto end = candidates_.end(); end != candidates_.begin(); --end) {
+    std::pop_heap(candidates_.begin(), end, later);
+    const auto [raw, index] = *(end - 1);
     const Vec2 p(index % img.cols, index / img.cols);
     if (!farEnough(p)) continue;
     if (buckets > 0 && grid_count_[bucketOf(p)] >= per_cell) continue;
@@ -143,7 +140,7 @@ const std::vector<SelectedFeature>& FeatureSelector::select(const cv::Mat& img, 
     const double window_eig = minEigenAt(img, static_cast<int>(p.x()), static_cast<int>(p.y()), options.window);
     if (window_eig < options.min_eigen) continue;
     take(p);
-    selected_.push_back({p, window_eig, score});
+    selected_.push_back({p, window_eig, raw * kToGreyPx});
     if (static_cast<int>(selected_.size()) >= n_wanted) break;
   }
   return selected_;

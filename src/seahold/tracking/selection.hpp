@@ -71,7 +71,7 @@ class FeatureSelector {
                                              const cv::Mat& mask = cv::Mat());
 
  private:
-  cv::Mat dx_, dy_, products_, box_, score_, dilated_;
+  cv::Mat score_, dilated_;
   std::vector<std::pair<float, int>> candidates_;
   std::vector<int> cell_head_, next_, grid_count_;
   std::vector<Vec2> taken_;
