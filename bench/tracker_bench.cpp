@@ -191,11 +191,15 @@ void BM_SeaholdSelection(benchmark::State& state) {
   tracking::FeatureSelector selector;
   const tracking::SelectionOptions options{.max_features = static_cast<int>(state.range(0)),
                                            .window = kWindow,
-                                           .block = static_cast<int>(state.range(1))};
+                                           .block = static_cast<int>(state.range(1)),
+                                           .grid = static_cast<int>(state.range(2))};
   for (auto _ : state) benchmark::DoNotOptimize(selector.select(seq.frames[0], options).size());
   state.counters["selected"] = static_cast<double>(selector.select(seq.frames[0], options).size());
 }
-BENCHMARK(BM_SeaholdSelection)->ArgsProduct({{20, 50}, {3, 5}})->ArgNames({"n", "block"})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SeaholdSelection)
+    ->ArgsProduct({{20, 60}, {3, 5}, {0, 4}})
+    ->ArgNames({"n", "block", "grid"})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_OpenCvGoodFeaturesToTrack(benchmark::State& state) {
   cv::setNumThreads(1);
@@ -208,7 +212,7 @@ void BM_OpenCvGoodFeaturesToTrack(benchmark::State& state) {
   }
   state.counters["selected"] = static_cast<double>(corners.size());
 }
-BENCHMARK(BM_OpenCvGoodFeaturesToTrack)->ArgsProduct({{20, 50}, {3, 5}})->ArgNames({"n", "block"})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OpenCvGoodFeaturesToTrack)->ArgsProduct({{20, 60}, {3, 5}})->ArgNames({"n", "block"})->Unit(benchmark::kMicrosecond);
 
 void BM_AcceptanceTest(benchmark::State& state) {
   const auto& seq = sequence();
@@ -220,13 +224,16 @@ void BM_AcceptanceTest(benchmark::State& state) {
 }
 BENCHMARK(BM_AcceptanceTest)->Unit(benchmark::kNanosecond);
 
-// ---- Spread and homography accuracy on rendered seabeds (evidence for the selection defaults).
+// ---- Spread and homography accuracy on rendered seabeds (evidence for the selection defaults:
+// tracker.features 60, selection_block 5, grid 4). Run:
+//   bench_tracker --benchmark_filter='SelectionSpread|HomographyAccuracy'
 //
 // Scenes (scene::Renderer, 512 x 512, ch. 5 camera 1.1 m above a level seabed, 50 % lamp, sensor
 // noise on): scene 0 the procedural gravel, scene 1 the CC0 gravel photograph data/textures/
 // gravel.png (0.6 m a side). Selectors: 0 seahold (block 3 score, window acceptance),
 // 1 cv::goodFeaturesToTrack (blockSize 3, the same count, qualityLevel 0.01, minDistance 10),
-// 2 the window-scored selector (block = window = 21, the earlier default).
+// 2 the window-scored selector (block = window = 21, the earlier default), 3 seahold with a 4 x 4
+// bucketing grid (tracker.grid = 4), 4 the same with a 5 x 5 scoring block.
 
 const scene::Renderer& seabed(int scene_id) {
   static std::map<int, std::unique_ptr<scene::Renderer>> cache;
@@ -267,6 +274,8 @@ const std::vector<cv::Mat>& renderedSequence(int scene_id) {
   return frames;
 }
 
+int blockOf(int selector_id) { return selector_id == 2 ? kWindow : selector_id == 4 ? 5 : 3; }
+
 std::vector<Vec2> selectWith(int selector_id, const cv::Mat& img, int n) {
   std::vector<Vec2> out;
   if (selector_id == 1) {
@@ -276,7 +285,8 @@ std::vector<Vec2> selectWith(int selector_id, const cv::Mat& img, int n) {
     return out;
   }
   tracking::FeatureSelector selector;
-  const tracking::SelectionOptions options{.max_features = n, .window = kWindow, .block = selector_id == 2 ? kWindow : 3};
+  const tracking::SelectionOptions options{
+      .max_features = n, .window = kWindow, .block = blockOf(selector_id), .grid = selector_id >= 3 ? 4 : 0};
   for (const auto& f : selector.select(img, options)) out.push_back(f.position_px);
   return out;
 }
@@ -318,7 +328,7 @@ void BM_SelectionSpread(benchmark::State& state) {
   state.counters["hull"] = hullFraction(p, img.size());
 }
 BENCHMARK(BM_SelectionSpread)
-    ->ArgsProduct({{0, 1}, {0, 1, 2}, {20, 50}})
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}, {20, 50}})
     ->ArgNames({"scene", "selector", "n"})
     ->Unit(benchmark::kMillisecond);
 
@@ -343,7 +353,7 @@ double transferError(const cv::Mat& H, const seahold::Mat3& truth, cv::Size size
 // Homography accuracy of the whole pipeline on the rendered sequence: the frame-0 -> frame-k
 // homography fitted (cv::findHomography, least squares, the same for all) to the tracked
 // features, its mean transfer error over the image against the renderer's plane homography.
-// Trackers: selector 0 and 2 feed seahold's Tracker (21 x 21, 1 level, X84 on); selector 1 is
+// Trackers: selectors 0, 2, 3 and 4 feed seahold's Tracker (21 x 21, 1 level, X84 on); selector 1 is
 // the OpenCV pipeline (goodFeaturesToTrack + calcOpticalFlowPyrLK 21 x 21, 1 level). Counters:
 // mean_px over frames 1..39, last_px at frame 39, kept = features tracked to the end.
 void BM_HomographyAccuracy(benchmark::State& state) {
@@ -358,7 +368,10 @@ void BM_HomographyAccuracy(benchmark::State& state) {
     std::vector<cv::Point2f> first, prev, cur, src, dst;
     std::vector<unsigned char> alive, status;
     std::vector<float> err;
-    tracking::Tracker tracker({.max_features = n, .window = kWindow, .selection_block = selector_id == 2 ? kWindow : 3});
+    tracking::Tracker tracker({.max_features = n,
+                               .window = kWindow,
+                               .selection_block = blockOf(selector_id),
+                               .grid = selector_id >= 3 ? 4 : 0});
     if (selector_id == 1) {
       for (const auto& p : selectWith(1, frames[0], n)) first.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
       prev = first;
@@ -400,7 +413,7 @@ void BM_HomographyAccuracy(benchmark::State& state) {
   state.counters["kept"] = kept;
 }
 BENCHMARK(BM_HomographyAccuracy)
-    ->ArgsProduct({{0, 1}, {0, 1, 2}, {20, 40, 60, 80}})
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}, {20, 40, 60, 80}})
     ->ArgNames({"scene", "selector", "n"})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);

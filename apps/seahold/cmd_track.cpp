@@ -1,4 +1,4 @@
-// seahold track INPUT --out DIR [--features N] [--window W] [--levels L] [--x84 on|off]
+// seahold track INPUT --out DIR [--features N] [--selection-block B] [--min-distance D] [--grid G] [--window W] [--levels L] [--x84 on|off]
 //                              [--camera FILE] [--photometric]
 // Runs the chapter 5 tracker and the homography estimation on real footage: a video file or a
 // folder of images (any format OpenCV reads). Writes, each atomically (temporary name, then
@@ -47,7 +47,11 @@ namespace fs = std::filesystem;
 struct TrackArgs {
   std::string input;
   std::string out;
-  int features = 20;
+  // Selection defaults as tracker.* in data/scenarios/defaults.yaml (measured, bench_tracker).
+  int features = 60;
+  int selection_block = 5;
+  double min_distance = 10.0;
+  int grid = 4;
   int window = 21;
   int levels = 1;
   std::string x84 = "on";
@@ -241,6 +245,9 @@ void trackCommand(const TrackArgs& a) {
   const tracking::TrackerOptions options{.max_features = a.features,
                                          .window = a.window,
                                          .levels = a.levels,
+                                         .selection_block = a.selection_block,
+                                         .min_distance = a.min_distance,
+                                         .grid = a.grid,
                                          .x84 = a.x84 == "on",
                                          .photometric_normalisation = a.photometric};
   if (const auto problem = options.validate()) throw InputError("command line", "tracker options", "", *problem);
@@ -348,6 +355,11 @@ void registerTrackCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder (tracks.csv, motion.csv, overlay.mp4)")->required();
   cmd->add_option("--features", args->features, "number of features to select (R4.1)")->capture_default_str();
   cmd->add_option("--window", args->window, "odd window size, 7 to 25 (R4.4)")->capture_default_str();
+  cmd->add_option("--selection-block", args->selection_block, "odd Shi-Tomasi scoring block, 3 to the window")
+      ->capture_default_str();
+  cmd->add_option("--min-distance", args->min_distance, "px between two selected features")->capture_default_str();
+  cmd->add_option("--grid", args->grid, "at most features/grid^2 features in each of grid x grid cells; 0 = off")
+      ->capture_default_str();
   cmd->add_option("--levels", args->levels, "pyramid levels, 1 = single resolution (R4.5)")->capture_default_str();
   cmd->add_option("--x84", args->x84, "affine consistency monitor with X84: on|off (R4.3)")->capture_default_str();
   cmd->add_option("--camera", args->camera_file, "camera YAML: alpha_x, alpha_y, skew, x0, y0, width, height (default table 5.1)");

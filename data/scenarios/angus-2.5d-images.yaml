@@ -7,7 +7,6 @@ seabed:
   lamp_percent: 60.0
   exposure_gain: 10.0       # (3 / 1.1)^2 fall-off and 3.8 m more water path at c = 0.15 1/m
 tracker:
-  features: 20
   window: 21
   levels: 3
 image:

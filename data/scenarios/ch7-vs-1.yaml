@@ -9,6 +9,8 @@ seabed:
 tracker:
   features: 20
   window: 13
+  selection_block: 13        # the thesis's selection: G scored over the window, no bucketing
+  grid: 0
   levels: 1
 image:
   bounded: true

@@ -25,12 +25,12 @@ seabed:                      # the rendered scene (sensor: images)
   clear_half_width: 0.0      # > 0: the texture is erased (flat mean albedo) where |y| < this, m: a bottom
                              # textured only near the image's sway-wise edges (the ch. 7 failure, 7.3.3)
 tracker:                     # the feature tracker (sensor: images)
-  features: 20               # N of R4.1, [4, 1000]
+  features: 60               # N of R4.1, [4, 1000]; the thesis's 20 in the ch7-* presets
   window: 21                 # odd tracking window, 7..25 px (R4.4)
   levels: 1                  # pyramid levels, 1..6 (R4.5)
-  selection_block: 3         # odd Shi-Tomasi scoring block, 3..window px; the window's lambda_min is only an acceptance test
+  selection_block: 5         # odd Shi-Tomasi scoring block, 3..window px; the window's lambda_min is only an acceptance test
   min_distance: 10.0         # px between two selected features, [0, 1000]
-  grid: 0                    # 0..64; > 0: at most ceil(features / grid^2) features in each cell of a grid x grid bucketing
+  grid: 4                    # 0..64; 0: off; > 0: at most ceil(features / grid^2) features in each cell of a grid x grid bucketing
   x84: true
   photometric: false
 video: false                 # write camera.mp4 with tracked, desired and lost features (sensor: images)

@@ -29,7 +29,7 @@ std::optional<std::string> TrackerOptions::validate() const {
 SelectionOptions TrackerOptions::selection() const {
   return {.max_features = max_features,
           .window = window,
-          .block = selection_block,
+          .block = selection_block == 0 ? window : selection_block,
           .min_distance = min_distance,
           .grid = grid,
           .per_cell = per_cell,

@@ -22,12 +22,12 @@
 namespace seahold::tracking {
 
 struct TrackerOptions {
-  int max_features = 20;        ///< N of R4.1 (20 in the thesis)
+  int max_features = 20;        ///< N of R4.1 (20 in the thesis; tracker.features = 60 in scenarios and track)
   int window = 21;              ///< odd, 7..25 px (R4.4); 13 in the ch. 5 experiments
   int levels = 1;               ///< pyramid levels (R4.5); 1 = the thesis's tracker
-  int selection_block = 3;      ///< odd side of the Shi-Tomasi scoring block, 3..window (selection.hpp)
+  int selection_block = 0;      ///< odd Shi-Tomasi scoring block, 3..window (selection.hpp); 0: the window (the thesis)
   double min_distance = 10.0;   ///< px between two selected features
-  int grid = 0;                 ///< > 0: at most per_cell features in each of grid x grid cells
+  int grid = 0;                 ///< > 0: at most per_cell features in each of grid x grid cells; 0: off (the thesis)
   int per_cell = 0;             ///< 0: ceil(max_features / grid^2)
   double quality_level = 0.01;  ///< selection threshold relative to the best lambda_min
   double min_eigen = 5.0;       ///< (grey/px)^2: below it a window has no texture
