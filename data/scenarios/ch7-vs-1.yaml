@@ -10,6 +10,9 @@ tracker:
   features: 20
   window: 13
   levels: 1
+  photometric: false         # the thesis's tracker: frame to frame, no normalisation, X84 on one frame
+  reference: false
+  x84_frames: 1
 image:
   bounded: true
 current: [-0.1, -0.1, 0.0]

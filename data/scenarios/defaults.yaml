@@ -27,9 +27,13 @@ seabed:                      # the rendered scene (sensor: images)
 tracker:                     # the feature tracker (sensor: images)
   features: 20
   window: 21
-  levels: 1
+  levels: 3                  # pyramid levels, 1..6 (1 = the thesis's single-resolution tracker)
   x84: true
-  photometric: false
+  photometric: true          # gain + offset per window (R4.6); false = the thesis's tracker
+  reference: true            # register each feature against its first-frame window (no drift); false = frame to frame (the thesis)
+  x84_frames: 3              # 1..1000 consecutive X84 outlier frames before a feature is dropped (1 = the thesis)
+  reacquire: false           # add features where coverage is thin when fewer than reacquire_below are tracked
+  reacquire_below: 10        # 1..tracker.features
 video: false                 # write camera.mp4 with tracked, desired and lost features (sensor: images)
 image:
   bounded: false             # false: infinite image plane (the thesis's ch. 6 simulations)

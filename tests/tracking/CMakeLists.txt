@@ -10,7 +10,10 @@ seahold_test(test_tracking_x84 SOURCES x84_test.cpp DEPS seahold::tracking)
 seahold_test(test_tracking_consistency SOURCES consistency_test.cpp DEPS seahold::tracking)
 seahold_test(test_tracking_feature SOURCES feature_test.cpp DEPS seahold::tracking)
 seahold_test(test_tracking_tracker SOURCES tracker_test.cpp DEPS seahold::tracking seahold::geometry)
+seahold_test(test_tracking_reference SOURCES reference_test.cpp DEPS seahold::tracking seahold::geometry ${OpenCV_LIBS})
+seahold_test(test_tracking_reacquire SOURCES reacquire_test.cpp DEPS seahold::tracking seahold::geometry ${OpenCV_LIBS})
 foreach(t test_tracking_selection test_tracking_patch test_tracking_klt test_tracking_x84
-          test_tracking_consistency test_tracking_feature test_tracking_tracker)
+          test_tracking_consistency test_tracking_feature test_tracking_tracker test_tracking_reference
+          test_tracking_reacquire)
   target_compile_definitions(${t} PRIVATE ${tracking_test_defs})
 endforeach()

@@ -76,7 +76,9 @@ TEST(Tracker, X84RejectsInjectedOutliersThatPlainKltKeeps) {
   const Vec2 v(0.3, 0.2);
   const std::vector<int> corrupted = {2, 7, 12};
   for (const bool x84 : {true, false}) {
-    Tracker tracker({.max_features = 20, .window = 21, .x84 = x84});
+    // Without X84 this is the thesis's plain frame-to-frame KLT (reference registration would
+    // itself stop converging on the covered windows).
+    Tracker tracker({.max_features = 20, .window = 21, .x84 = x84, .reference_registration = x84});
     ASSERT_EQ(tracker.start(to8u(shiftedFloat(texture, 0, 0))).n_tracked, 20);
     std::vector<cv::Rect> regions;
     for (const int id : corrupted) {

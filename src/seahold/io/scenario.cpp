@@ -165,6 +165,13 @@ Scenario loadScenario(const ScenarioRequest& request) {
   tk.levels = static_cast<int>(r.integer("tracker.levels", 1, 6));
   tk.x84 = r.boolean("tracker.x84");
   tk.photometric = r.boolean("tracker.photometric");
+  tk.reference = r.boolean("tracker.reference");
+  tk.x84_frames = static_cast<int>(r.integer("tracker.x84_frames", 1, 1000));
+  tk.reacquire = r.boolean("tracker.reacquire");
+  tk.reacquire_below = static_cast<int>(r.integer("tracker.reacquire_below", 1, 1000));
+  if (tk.reacquire_below > tk.features)
+    r.fail("tracker.reacquire_below", std::to_string(tk.reacquire_below),
+           "at most tracker.features (" + std::to_string(tk.features) + ")");
   sc.video = r.boolean("video");
   sc.image_bounded = r.boolean("image.bounded");
   sc.image_margin_px = r.nonNegative("image.margin_px");

@@ -77,9 +77,13 @@ struct SeabedConfig {
 struct TrackerConfig {
   int features = 20;
   int window = 21;
-  int levels = 1;
+  int levels = 3;
   bool x84 = true;
-  bool photometric = false;
+  bool photometric = true;
+  bool reference = true;     ///< register against the reference window (tracking/tracker.hpp)
+  int x84_frames = 3;        ///< consecutive outlier frames before X84 drops a feature
+  bool reacquire = false;    ///< add features when fewer than reacquire_below are tracked
+  int reacquire_below = 10;
 };
 
 inline constexpr double kMinIntegrationStep = 1e-5;  ///< s

@@ -49,6 +49,7 @@ bool makeAffineTemplate(const cv::Mat& first, const Vec2& first_px, int window, 
     return false;
   }
   out.T_inv = ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity());
+  out.G_inv = T.block<2, 2>(4, 4).inverse();  // positive definite: a principal block of T
   out.mean = sum / static_cast<double>(n);
   out.sd = std::sqrt(std::max(0.0, sum2 / static_cast<double>(n) - out.mean * out.mean));
   out.A.setIdentity();
@@ -57,24 +58,21 @@ bool makeAffineTemplate(const cv::Mat& first, const Vec2& first_px, int window, 
   return true;
 }
 
-AffineFitResult fitAffine(const cv::Mat& current, AffineTemplate& tmpl, const AffineFitOptions& options) {
+namespace {
+
+/// Gauss-Newton iterations of the affine (translation_only = false) or the translational
+/// (true) inverse compositional fit; see the header.
+AffineFitResult fitWarp(const cv::Mat& current, AffineTemplate& tmpl, const AffineFitOptions& options,
+                        bool translation_only) {
   SEAHOLD_CHECK(current.type() == CV_8UC1, "fitAffine needs an 8-bit grey image");
   SEAHOLD_CHECK(tmpl.valid, "fitAffine needs a valid template");
   const int w = options.window, h = options.window / 2;
   const int n = w * w;
   AffineFitResult result;
-  const float max_x = static_cast<float>(current.cols - 1) - 1e-3f;
-  const float max_y = static_cast<float>(current.rows - 1) - 1e-3f;
   for (int it = 0; it < options.max_iterations; ++it) {
-    // The warped window is a parallelogram: it is inside when its four corners are.
-    for (const double cu : {-h, h}) {
-      for (const double cv : {-h, h}) {
-        const Vec2 corner = tmpl.A * Vec2(cu, cv) + tmpl.d;
-        if (!(corner.x() >= 0.0 && corner.y() >= 0.0 && corner.x() < max_x && corner.y() < max_y)) {
-          result.inside = false;
-          return result;
-        }
-      }
+    if (!warpInside(current, tmpl, w)) {
+      result.inside = false;
+      return result;
     }
     const float a11 = static_cast<float>(tmpl.A(0, 0)), a12 = static_cast<float>(tmpl.A(0, 1));
     const float a21 = static_cast<float>(tmpl.A(1, 0)), a22 = static_cast<float>(tmpl.A(1, 1));
@@ -109,7 +107,7 @@ AffineFitResult fitAffine(const cv::Mat& current, AffineTemplate& tmpl, const Af
       const float* tr = tmpl.intensity.data() + r * w;
       const float* gu = tmpl.grad_u.data() + r * w;
       const float* gv = tmpl.grad_v.data() + r * w;
-      float bu0 = 0, bu1 = 0, bv0 = 0, bv1 = 0, bu = 0, bv = 0;
+      float bu0 = 0, bv0 = 0, bu = 0, bv = 0;
       for (int c = 0; c < w; ++c, x += a11, y += a21) {
         const int i = static_cast<int>(x), j = static_cast<int>(y);
         const float fx = x - static_cast<float>(i), fy = y - static_cast<float>(j);
@@ -125,37 +123,65 @@ AffineFitResult fitAffine(const cv::Mat& current, AffineTemplate& tmpl, const Af
         bv += ev;
         r2 += e * e;
       }
-      bu1 = v * bu;
-      bv1 = v * bv;
       b[0] += bu0;
-      b[1] += bu1;
+      b[1] += v * bu;
       b[2] += bv0;
-      b[3] += bv1;
+      b[3] += v * bv;
       b[4] += bu;
       b[5] += bv;
     }
     result.rms_grey = std::sqrt(r2 / static_cast<float>(n));
     result.residual = result.rms_grey / std::max(tmpl.sd, 1e-6);
     result.iterations = it + 1;
-    Eigen::Matrix<double, 6, 1> a;
-    a << b[0], b[1], b[2], b[3], b[4], b[5];
-    const Eigen::Matrix<double, 6, 1> z = tmpl.T_inv * a;  // (5.6)
-    // Inverse composition: W <- W o W(z)^-1, with W(z): xi -> (I2 + D) xi + dd.
-    Eigen::Matrix2d Az;
-    Az << 1.0 + z(0), z(1), z(2), 1.0 + z(3);
-    const Vec2 dz(z(4), z(5));
-    if (std::abs(Az.determinant()) < 1e-6) return result;
-    const Eigen::Matrix2d Az_inv = Az.inverse();
-    tmpl.d = tmpl.d - tmpl.A * Az_inv * dz;
-    tmpl.A = tmpl.A * Az_inv;
-    const double change = (z.head<4>().cwiseAbs().maxCoeff()) * h + dz.norm();
-    if (!std::isfinite(change)) return result;
+    double change = 0.0;
+    if (translation_only) {
+      const Vec2 dz = tmpl.G_inv * Vec2(b[4], b[5]);  // (5.7)
+      tmpl.d = tmpl.d - tmpl.A * dz;
+      change = dz.norm();
+    } else {
+      Eigen::Matrix<double, 6, 1> a;
+      a << b[0], b[1], b[2], b[3], b[4], b[5];
+      const Eigen::Matrix<double, 6, 1> z = tmpl.T_inv * a;  // (5.6)
+      // Inverse composition: W <- W o W(z)^-1, with W(z): xi -> (I2 + D) xi + dd.
+      Eigen::Matrix2d Az;
+      Az << 1.0 + z(0), z(1), z(2), 1.0 + z(3);
+      const Vec2 dz(z(4), z(5));
+      if (std::abs(Az.determinant()) < 1e-6) return result;
+      const Eigen::Matrix2d Az_inv = Az.inverse();
+      tmpl.d = tmpl.d - tmpl.A * Az_inv * dz;
+      tmpl.A = tmpl.A * Az_inv;
+      change = (z.head<4>().cwiseAbs().maxCoeff()) * h + dz.norm();
+    }
+    if (!std::isfinite(change) || !tmpl.A.allFinite() || !tmpl.d.allFinite()) return result;
     if (change < options.epsilon) {
       result.converged = true;
       break;
     }
   }
   return result;
+}
+
+}  // namespace
+
+bool warpInside(const cv::Mat& current, const AffineTemplate& tmpl, int window) {
+  const double h = window / 2;
+  const double max_x = current.cols - 1 - 1e-3, max_y = current.rows - 1 - 1e-3;
+  // The warped window is a parallelogram: it is inside when its four corners are.
+  for (const double cu : {-h, h}) {
+    for (const double cv : {-h, h}) {
+      const Vec2 corner = tmpl.A * Vec2(cu, cv) + tmpl.d;
+      if (!(corner.x() >= 0.0 && corner.y() >= 0.0 && corner.x() < max_x && corner.y() < max_y)) return false;
+    }
+  }
+  return true;
+}
+
+AffineFitResult fitAffine(const cv::Mat& current, AffineTemplate& tmpl, const AffineFitOptions& options) {
+  return fitWarp(current, tmpl, options, false);
+}
+
+AffineFitResult fitTranslation(const cv::Mat& current, AffineTemplate& tmpl, const AffineFitOptions& options) {
+  return fitWarp(current, tmpl, options, true);
 }
 
 }  // namespace seahold::tracking

@@ -34,6 +34,7 @@ namespace seahold::tracking {
 struct AffineTemplate {
   std::vector<float> intensity, grad_u, grad_v;  ///< row-major window, grey and grey/px
   Eigen::Matrix<double, 6, 6> T_inv = Eigen::Matrix<double, 6, 6>::Zero();  ///< T^-1 of (5.6)
+  Eigen::Matrix2d G_inv = Eigen::Matrix2d::Zero();  ///< G^-1 of (5.7): the translational block of T
   double mean = 0.0, sd = 0.0;                   ///< of the window intensities
   /// Current warp: pixel in the current frame = A xi + d; A = I2, d = first position at the start.
   Eigen::Matrix2d A = Eigen::Matrix2d::Identity();
@@ -55,6 +56,17 @@ struct AffineFitResult {
   bool inside = true;     ///< false if the warped window left the current frame
   bool converged = false;
 };
+
+/// Translational registration against the reference window warped by the current A (kept
+/// fixed): minimises sum_W (J(A (xi + t) + d) - I(xi))^2 over t by inverse compositional
+/// Gauss-Newton with the template's G of (5.7), d <- d - A G^-1 e. This is the translational
+/// tracker of (5.7) run against the first frame's window instead of the previous frame's, so
+/// its error does not accumulate over frames. `max_iterations` and `epsilon` (px) as for the
+/// affine fit. Allocates nothing. Precondition: current is CV_8UC1 and tmpl.valid.
+AffineFitResult fitTranslation(const cv::Mat& current, AffineTemplate& tmpl, const AffineFitOptions& options);
+
+/// True when the window warped by (tmpl.A, tmpl.d) and its bilinear support lie in `current`.
+bool warpInside(const cv::Mat& current, const AffineTemplate& tmpl, int window);
 
 /// Builds the template of a feature at first_px in the first frame. Allocates (done once per
 /// feature, at selection). Returns false if the window and its rim do not fit in the image.

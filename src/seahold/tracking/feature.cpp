@@ -9,6 +9,7 @@ std::string_view toString(LossReason reason) {
     case LossReason::diverged: return "diverged";
     case LossReason::low_texture: return "low_texture";
     case LossReason::x84_outlier: return "x84_outlier";
+    case LossReason::not_relocated: return "not_relocated";
   }
   return "unknown";
 }

@@ -16,7 +16,8 @@ enum class LossReason {
   left_image,   ///< its window (or a bilinear support of it) left the image
   diverged,     ///< the iterations of (5.7) did not settle, or ended on a window too unlike the last
   low_texture,  ///< min eigenvalue of G (5.7) fell below TrackerOptions::min_eigen
-  x84_outlier,  ///< its affine residual against the first frame was rejected by the X84 rule
+  x84_outlier,  ///< its residual against the reference window was rejected by the X84 rule
+  not_relocated,  ///< Tracker::relocate: its window did not converge at the predicted position
 };
 
 /// Short lower-case name of a reason ("none", "left_image", ...), as written to tracks.csv.
@@ -28,8 +29,13 @@ enum class FeatureStatus { tracked, lost };
 std::string_view toString(FeatureStatus status);
 
 struct Feature {
-  int id = 0;                        ///< stable index, assigned at selection
-  Vec2 first_px = Vec2::Zero();      ///< position in the first frame (the desired position)
+  /// Unique over the tracker's life: 0..N-1 at selection, then increasing at each re-acquisition.
+  /// It is the feature's index in Tracker::features() until reacquire() reuses the slot of a
+  /// feature lost in an earlier frame.
+  int id = 0;
+  /// Position in the reference (first) image, the desired position of the loop: fixed for the
+  /// feature's life; for a re-acquired feature, found by registration against the reference image.
+  Vec2 first_px = Vec2::Zero();
   Vec2 position_px = Vec2::Zero();   ///< position in the latest frame (last known if lost)
   FeatureStatus status = FeatureStatus::tracked;
   LossReason reason = LossReason::none;
@@ -37,6 +43,11 @@ struct Feature {
   double min_eigen = 0.0;            ///< min eigenvalue of G / window area at selection, (grey/px)^2
   double residual = 0.0;             ///< affine residual vs the first frame over window contrast (consistency.hpp); 0 if not monitored
   int iterations = 0;                ///< iterations of (5.7) at the finest level in the latest frame
+  bool converged = false;            ///< the latest registration against the reference window converged
+  bool affine_position = false;      ///< the latest position is the affine fit's (else the translational one's)
+  int outlier_frames = 0;            ///< consecutive frames judged an X84 outlier or not converged
+  bool reacquired = false;           ///< added by Tracker::reacquire, not selected in the first frame
+  int reacquired_frame = -1;         ///< frame of its re-acquisition, -1 if selected in the first frame
   bool tracked() const { return status == FeatureStatus::tracked; }
 };
 

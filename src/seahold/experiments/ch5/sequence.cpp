@@ -16,6 +16,8 @@ tracking::TrackerOptions thesisTracker(int window, int levels) {
   t.window = window;
   t.levels = levels;
   t.x84 = false;
+  t.photometric_normalisation = false;  // the thesis's tracker: frame to frame, no normalisation
+  t.reference_registration = false;
   return t;
 }
 

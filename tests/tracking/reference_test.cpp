@@ -1,0 +1,166 @@
+// Registration against the reference window (tracker.hpp): no drift under slow roll, features
+// kept through lamp dimming, accuracy against OpenCV's pyramidal Lucas-Kanade, and X84 judging
+// converged registrations only. Sequences are a real photograph warped by known homographies
+// (warped_photo.hpp), so every error is against ground truth.
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "warped_photo.hpp"
+
+namespace seahold::tracking {
+namespace {
+
+const cv::Size kSize(320, 240);
+const Vec2 kCentre(159.5, 119.5);
+const Vec2 kPhotoCentre(255.5, 255.5);
+
+TrackerOptions thesisOptions(int levels) {
+  return {.levels = levels,
+          .photometric_normalisation = false,
+          .reference_registration = false,
+          .x84_frames = 1};
+}
+
+#define REQUIRE_PHOTO(photo)                                                         \
+  if ((photo).empty()) GTEST_SKIP() << "data/textures/gravel.png not readable (SEAHOLD_DATA_DIR)"
+
+}  // namespace
+
+TEST(ReferenceRegistration, SlowRollAboutTheOpticalAxisDoesNotDrift) {
+  const cv::Mat photo = test::gravelPhoto();
+  REQUIRE_PHOTO(photo);
+  // 60 degrees of roll in 0.5 degree steps, sensor noise of 1 grey level.
+  const int frames = 120;
+  auto view = [&](int k) { return test::viewOf(kPhotoCentre, k * 0.5 * M_PI / 180.0, 1.0, kCentre); };
+  const Mat3 G0_inv = view(0).inverse();
+  double error[2] = {0, 0};
+  int kept[2] = {0, 0};
+  for (const int mode : {0, 1}) {
+    Rng rng(91);
+    Tracker tracker(mode == 0 ? TrackerOptions{} : thesisOptions(3));
+    ASSERT_EQ(tracker.start(test::render(photo, view(0), kSize, 1.0, 1.0, &rng)).n_tracked, 20);
+    for (int k = 1; k <= frames; ++k) tracker.track(test::render(photo, view(k), kSize, 1.0, 1.0, &rng));
+    const auto e = test::positionError(tracker, view(frames) * G0_inv);
+    error[mode] = e.mean;
+    kept[mode] = e.n;
+  }
+  std::printf("after 60 deg of roll: reference registration %.3f px mean (%d kept), frame to frame %.3f px (%d kept)\n",
+              error[0], kept[0], error[1], kept[1]);
+  EXPECT_GE(kept[0], 12);  // features near the corners leave the view as it turns
+  EXPECT_LT(error[0], 0.15);
+  EXPECT_GT(error[1], 3.0 * error[0]);  // the thesis's tracker accumulates frame-to-frame error
+}
+
+TEST(ReferenceRegistration, LampDimmingByFortyPercentKeepsTheFeatures) {
+  const cv::Mat photo = test::gravelPhoto();
+  REQUIRE_PHOTO(photo);
+  const int frames = 60;
+  // The view circles 3 px about its start (so no feature leaves it) while the lamp dims.
+  auto view = [&](int k) {
+    return test::viewOf(kPhotoCentre + 3.0 * Vec2(std::cos(0.1 * k) - 1.0, std::sin(0.1 * k)), 0.0, 1.0, kCentre);
+  };
+  auto gain = [&](int k) { return 1.0 - 0.4 * k / frames; };
+  const Mat3 G0_inv = view(0).inverse();
+  for (const int mode : {0, 1}) {
+    Rng rng(92);
+    Tracker tracker(mode == 0 ? TrackerOptions{} : thesisOptions(3));
+    ASSERT_EQ(tracker.start(test::render(photo, view(0), kSize, gain(0), 1.0, &rng)).n_tracked, 20);
+    for (int k = 1; k <= frames; ++k) tracker.track(test::render(photo, view(k), kSize, gain(k), 1.0, &rng));
+    int lost = 0;
+    for (const Feature& f : tracker.features()) {
+      if (f.tracked()) continue;
+      ++lost;
+      std::printf("  lost %d %s @%d at (%.1f, %.1f) residual %.3f\n", f.id, std::string(toString(f.reason)).c_str(), f.lost_frame, f.position_px.x(), f.position_px.y(), f.residual);
+      // A window whose translational position is well inside the image did not leave it.
+      if (f.reason == LossReason::left_image) {
+        const double h = tracker.options().window / 2 + 2;
+        const Vec2& p = f.position_px;
+        EXPECT_TRUE(p.x() < h || p.y() < h || p.x() > kSize.width - 1 - h || p.y() > kSize.height - 1 - h)
+            << "feature " << f.id << " labelled left_image at (" << p.x() << ", " << p.y() << ")";
+      }
+    }
+    const auto e = test::positionError(tracker, view(frames) * G0_inv);
+    std::printf("dimming 40 %%, %s: %d of 20 lost, %.3f px mean error of the rest\n",
+                mode == 0 ? "defaults" : "thesis tracker", lost, e.mean);
+    if (mode == 0) {
+      EXPECT_LE(lost, 1);
+      EXPECT_LT(e.mean, 0.1);
+    }
+  }
+}
+
+TEST(ReferenceRegistration, MoreAccurateThanOpenCvPyramidalLucasKanadeOnAWarpedPhoto) {
+  const cv::Mat photo = test::gravelPhoto();
+  REQUIRE_PHOTO(photo);
+  // Translation of 0.6 px a frame, 0.2 degrees of roll, 0.2 % of scale and a growing perspective.
+  const int frames = 40;
+  auto view = [&](int k) {
+    return test::viewOf(kPhotoCentre + Vec2(0.5 * k, -0.3 * k), 0.2 * k * M_PI / 180.0, 1.0 + 0.002 * k, kCentre,
+                        2e-5 * k, -1e-5 * k);
+  };
+  Rng rng(93);
+  std::vector<cv::Mat> images;
+  for (int k = 0; k <= frames; ++k) images.push_back(test::render(photo, view(k), kSize, 1.0, 1.0, &rng));
+  const Mat3 truth = view(frames) * view(0).inverse();
+
+  Tracker tracker({.max_features = 30});
+  ASSERT_EQ(tracker.start(images[0]).n_tracked, 30);
+  std::vector<cv::Point2f> pts, next;
+  for (const Feature& f : tracker.features()) pts.emplace_back(f.first_px.x(), f.first_px.y());
+  std::vector<unsigned char> ok(pts.size(), 1), status;
+  std::vector<float> err;
+  for (int k = 1; k <= frames; ++k) {
+    tracker.track(images[static_cast<std::size_t>(k)]);
+    cv::calcOpticalFlowPyrLK(images[static_cast<std::size_t>(k - 1)], images[static_cast<std::size_t>(k)], pts, next,
+                             status, err, cv::Size(21, 21), 2,
+                             cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 0.01));
+    for (std::size_t i = 0; i < pts.size(); ++i) ok[i] = ok[i] && status[i];
+    pts = next;
+  }
+  double ours = 0, theirs = 0;
+  int n = 0;
+  for (const Feature& f : tracker.features()) {
+    const auto i = static_cast<std::size_t>(f.id);
+    if (!f.tracked() || !ok[i]) {
+      std::printf("  %d: ours %s (%.1f, %.1f), opencv %d\n", f.id, std::string(toString(f.reason)).c_str(), f.position_px.x(), f.position_px.y(), ok[i]);
+      continue;
+    }
+    const Vec2 t = test::apply(truth, f.first_px);
+    ours += (f.position_px - t).norm();
+    theirs += (Vec2(pts[i].x, pts[i].y) - t).norm();
+    ++n;
+  }
+  ASSERT_GE(n, 20);
+  ours /= n;
+  theirs /= n;
+  std::printf("after %d frames, %d features: seahold %.3f px mean error, calcOpticalFlowPyrLK %.3f px\n", frames, n,
+              ours, theirs);
+  EXPECT_LT(ours, 0.5 * theirs);
+}
+
+TEST(ReferenceRegistration, X84DropsNoAccurateFeatureUnderFastMotion) {
+  const cv::Mat photo = test::gravelPhoto();
+  REQUIRE_PHOTO(photo);
+  // 6 px a frame with 1 degree of roll: within the 3-level pyramid's basin.
+  const int frames = 20;
+  auto view = [&](int k) { return test::viewOf(kPhotoCentre + Vec2(6.0 * k, 1.0 * k), k * M_PI / 180.0, 1.0, kCentre); };
+  const Mat3 G0_inv = view(0).inverse();
+  Rng rng(94);
+  Tracker tracker({});
+  tracker.start(test::render(photo, view(0), kSize, 1.0, 1.0, &rng));
+  int accurate_dropped = 0, dropped = 0;
+  for (int k = 1; k <= frames; ++k) {
+    tracker.track(test::render(photo, view(k), kSize, 1.0, 1.0, &rng));
+    const Mat3 truth = view(k) * G0_inv;
+    for (const Feature& f : tracker.features()) {
+      if (f.lost_frame != k || f.reason != LossReason::x84_outlier) continue;
+      ++dropped;
+      accurate_dropped += (f.position_px - test::apply(truth, f.first_px)).norm() < 0.3 ? 1 : 0;
+    }
+  }
+  std::printf("fast motion: %d dropped by X84, %d of them within 0.3 px of the truth\n", dropped, accurate_dropped);
+  EXPECT_EQ(accurate_dropped, 0);
+}
+
+}  // namespace seahold::tracking
