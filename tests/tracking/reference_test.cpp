@@ -142,25 +142,108 @@ TEST(ReferenceRegistration, MoreAccurateThanOpenCvPyramidalLucasKanadeOnAWarpedP
 TEST(ReferenceRegistration, X84DropsNoAccurateFeatureUnderFastMotion) {
   const cv::Mat photo = test::gravelPhoto();
   REQUIRE_PHOTO(photo);
-  // 6 px a frame with 1 degree of roll: within the 3-level pyramid's basin.
-  const int frames = 20;
-  auto view = [&](int k) { return test::viewOf(kPhotoCentre + Vec2(6.0 * k, 1.0 * k), k * M_PI / 180.0, 1.0, kCentre); };
+  // 8 px a frame with 1.5 degrees of roll: within the 3-level pyramid's basin.
+  const int frames = 15;
+  auto view = [&](int k) {
+    return test::viewOf(kPhotoCentre + Vec2(8.0 * k, 2.0 * k), 1.5 * k * M_PI / 180.0, 1.0, kCentre);
+  };
   const Mat3 G0_inv = view(0).inverse();
-  Rng rng(94);
-  Tracker tracker({});
-  tracker.start(test::render(photo, view(0), kSize, 1.0, 1.0, &rng));
-  int accurate_dropped = 0, dropped = 0;
-  for (int k = 1; k <= frames; ++k) {
-    tracker.track(test::render(photo, view(k), kSize, 1.0, 1.0, &rng));
-    const Mat3 truth = view(k) * G0_inv;
-    for (const Feature& f : tracker.features()) {
-      if (f.lost_frame != k || f.reason != LossReason::x84_outlier) continue;
-      ++dropped;
-      accurate_dropped += (f.position_px - test::apply(truth, f.first_px)).norm() < 0.3 ? 1 : 0;
+  int accurate_dropped[2] = {0, 0}, dropped[2] = {0, 0};
+  for (const int mode : {0, 1}) {
+    Rng rng(94);
+    TrackerOptions options = mode == 0 ? TrackerOptions{} : thesisOptions(3);
+    options.max_features = 40;
+    Tracker tracker(options);
+    tracker.start(test::render(photo, view(0), kSize, 1.0, 1.0, &rng));
+    for (int k = 1; k <= frames; ++k) {
+      tracker.track(test::render(photo, view(k), kSize, 1.0, 1.0, &rng));
+      const Mat3 truth = view(k) * G0_inv;
+      for (const Feature& f : tracker.features()) {
+        if (f.lost_frame != k || f.reason != LossReason::x84_outlier) continue;
+        ++dropped[mode];
+        accurate_dropped[mode] += (f.position_px - test::apply(truth, f.first_px)).norm() < 0.3 ? 1 : 0;
+      }
+    }
+    std::printf("fast motion, %s: %d dropped by X84, %d of them within 0.3 px of the truth\n",
+                mode == 0 ? "defaults" : "thesis tracker", dropped[mode], accurate_dropped[mode]);
+  }
+  EXPECT_EQ(accurate_dropped[0], 0);
+}
+
+}  // namespace seahold::tracking
+
+namespace seahold::tracking {
+namespace {
+
+/// A brick wall: 40 x 16 px bricks of random shade in courses offset by half a brick, 3 px dark
+/// mortar, a faint fine texture, blurred to the camera's resolution. Its windows are dominated by
+/// repeated straight edges, where an affine fit can slide along them.
+cv::Mat brickWall(std::uint64_t seed) {
+  Rng rng(seed);
+  cv::Mat img(512, 512, CV_32F, cv::Scalar(60));
+  for (int row = 0; row * 16 < 512; ++row) {
+    const int offset = (row % 2) * 20;
+    for (int col = -1; col * 40 < 512; ++col) {
+      const cv::Rect brick(col * 40 + offset + 2, row * 16 + 2, 37, 13);
+      img(brick & cv::Rect(0, 0, 512, 512)).setTo(cv::Scalar(rng.uniform(130, 190)));
     }
   }
-  std::printf("fast motion: %d dropped by X84, %d of them within 0.3 px of the truth\n", dropped, accurate_dropped);
-  EXPECT_EQ(accurate_dropped, 0);
+  cv::Mat fine(img.size(), CV_32F);
+  for (int r = 0; r < fine.rows; ++r) {
+    for (int c = 0; c < fine.cols; ++c) fine.at<float>(r, c) = static_cast<float>(rng.normal(0.0, 4.0));
+  }
+  img += fine;
+  cv::GaussianBlur(img, img, cv::Size(), 1.0);
+  cv::Mat out;
+  img.convertTo(out, CV_8U);
+  return out;
+}
+
+double rollSequenceError(const cv::Mat& photo, const TrackerOptions& options, int frames, double roll_per_frame,
+                         const Vec2& shift_per_frame, std::uint64_t seed, int* kept = nullptr) {
+  auto view = [&](int k) { return test::viewOf(kPhotoCentre + k * shift_per_frame, k * roll_per_frame, 1.0, kCentre); };
+  Rng rng(seed);
+  Tracker tracker(options);
+  tracker.start(test::render(photo, view(0), kSize, 1.0, 1.0, &rng));
+  double sum = 0;
+  int n = 0;
+  for (int k = 1; k <= frames; ++k) {
+    tracker.track(test::render(photo, view(k), kSize, 1.0, 1.0, &rng));
+    const auto e = test::positionError(tracker, view(k) * view(0).inverse());
+    sum += e.mean * e.n;
+    n += e.n;
+  }
+  if (kept != nullptr) *kept = tracker.summary().n_tracked;
+  return sum / std::max(n, 1);
+}
+
+}  // namespace
+
+TEST(ReferenceRegistration, AffinePositionIsGatedOnRepetitiveEdges) {
+  const cv::Mat gravel = test::gravelPhoto();
+  REQUIRE_PHOTO(gravel);
+  const cv::Mat bricks = brickWall(98);
+  // Mean position error over 40 frames of a slow drift (0.45 px a frame), without and with a
+  // 0.3 degree/frame roll, with the affine position taken whenever its residual is lower
+  // (affine_gain 0), never (0.999: the shape A is then never updated) and gated (the default 0.1).
+  // Measured (seed 99): bricks without roll 0.0396 / 0.0363 / 0.0363 px (always / never / gated),
+  // with roll 0.0257 / 0.3161 / 0.0264 px; gravel 0.0356 / 0.0343 / 0.0343 and 0.0189 / 0.2861 / 0.0217.
+  for (const auto& [name, photo] : {std::pair{"gravel", gravel}, std::pair{"bricks", bricks}}) {
+    double e[2][3];
+    for (const int roll : {0, 1}) {
+      int g = 0;
+      for (const double gain : {0.0, 0.999, TrackerOptions{}.affine_gain}) {
+        e[roll][g++] = rollSequenceError(photo, {.affine_gain = gain}, 40, roll * 0.3 * M_PI / 180, {0.4, 0.2}, 99);
+      }
+      std::printf("%s, roll %.1f deg/frame: mean error, affine always %.4f px, never %.4f px, gated %.4f px\n", name,
+                  roll * 0.3, e[roll][0], e[roll][1], e[roll][2]);
+    }
+    // Without roll the gate keeps the translational position where the affine one is worse.
+    EXPECT_LE(e[0][2], std::min(e[0][0], e[0][1]) * 1.02) << name;
+    // Under roll it follows the affine shape: within 20 % of always-affine, far from never.
+    EXPECT_LT(e[1][2], 1.2 * e[1][0]) << name;
+    EXPECT_LT(e[1][2], 0.2 * e[1][1]) << name;
+  }
 }
 
 }  // namespace seahold::tracking
