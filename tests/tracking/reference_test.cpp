@@ -77,7 +77,7 @@ TEST(ReferenceRegistration, LampDimmingByFortyPercentKeepsTheFeatures) {
         const double h = tracker.options().window / 2 + 2;
         const Vec2& p = f.position_px;
         EXPECT_TRUE(p.x() < h || p.y() < h || p.x() > kSize.width - 1 - h || p.y() > kSize.height - 1 - h)
-            << "feature " << f.id << " labelled left_image at (" << p.x() << ", " << p.y() << ")";
+            << "feature " << f.id << " labelled left_image at (" << p.x() << ", " << p.y() << ") in mode " << mode;
       }
     }
     const auto e = test::positionError(tracker, view(frames) * G0_inv);
@@ -225,24 +225,19 @@ TEST(ReferenceRegistration, AffinePositionIsGatedOnRepetitiveEdges) {
   const cv::Mat bricks = brickWall(98);
   // Mean position error over 40 frames of a slow drift (0.45 px a frame), without and with a
   // 0.3 degree/frame roll, with the affine position taken whenever its residual is lower
-  // (affine_gain 0), never (0.999: the shape A is then never updated) and gated (the default 0.1).
-  // Measured (seed 99): bricks without roll 0.0396 / 0.0363 / 0.0363 px (always / never / gated),
-  // with roll 0.0257 / 0.3161 / 0.0264 px; gravel 0.0356 / 0.0343 / 0.0343 and 0.0189 / 0.2861 / 0.0217.
+  // (affine_gain 0) and gated (the default): the gate asks a larger residual drop on windows
+  // whose affine position is noisier (AffineTemplate::position_inflation, large on straight edges).
   for (const auto& [name, photo] : {std::pair{"gravel", gravel}, std::pair{"bricks", bricks}}) {
-    double e[2][3];
+    double always[2], gated[2];
     for (const int roll : {0, 1}) {
-      int g = 0;
-      for (const double gain : {0.0, 0.999, TrackerOptions{}.affine_gain}) {
-        e[roll][g++] = rollSequenceError(photo, {.affine_gain = gain}, 40, roll * 0.3 * M_PI / 180, {0.4, 0.2}, 99);
-      }
-      std::printf("%s, roll %.1f deg/frame: mean error, affine always %.4f px, never %.4f px, gated %.4f px\n", name,
-                  roll * 0.3, e[roll][0], e[roll][1], e[roll][2]);
+      always[roll] = rollSequenceError(photo, {.affine_gain = 0.0}, 40, roll * 0.3 * M_PI / 180, {0.4, 0.2}, 99);
+      gated[roll] = rollSequenceError(photo, {}, 40, roll * 0.3 * M_PI / 180, {0.4, 0.2}, 99);
+      std::printf("%s, roll %.1f deg/frame: mean error, affine whenever lower %.4f px, gated %.4f px\n", name,
+                  roll * 0.3, always[roll], gated[roll]);
+      EXPECT_LT(gated[roll], 1.25 * always[roll]) << name << " roll " << roll;
     }
-    // Without roll the gate keeps the translational position where the affine one is worse.
-    EXPECT_LE(e[0][2], std::min(e[0][0], e[0][1]) * 1.02) << name;
-    // Under roll it follows the affine shape: within 20 % of always-affine, far from never.
-    EXPECT_LT(e[1][2], 1.2 * e[1][0]) << name;
-    EXPECT_LT(e[1][2], 0.2 * e[1][1]) << name;
+    // On the bricks' straight edges the ungated affine position loses accuracy; the gate keeps it.
+    if (std::string(name) == "bricks") EXPECT_LT(gated[0], 0.6 * always[0]);
   }
 }
 

@@ -103,8 +103,12 @@ TEST(Tracker, X84RejectsInjectedOutliersThatPlainKltKeeps) {
         EXPECT_EQ(f.reason, LossReason::x84_outlier) << "feature " << f.id;
       } else if (is_corrupted) {
         EXPECT_TRUE(f.tracked()) << "plain KLT keeps feature " << f.id;
-      } else if (!f.tracked()) {
-        ++clean_lost;
+      } else if (!f.tracked() && f.reason != LossReason::left_image) {
+        // A clean feature whose window overlaps a covered region is partly covered too.
+        const cv::Rect window(static_cast<int>(f.position_px.x()) - 10, static_cast<int>(f.position_px.y()) - 10, 21, 21);
+        bool overlaps = false;
+        for (const cv::Rect& roi : regions) overlaps = overlaps || (window & roi).area() > 0;
+        clean_lost += overlaps ? 0 : 1;
       }
     }
     EXPECT_LE(clean_lost, 1) << (x84 ? "x84 on" : "x84 off");
@@ -115,7 +119,7 @@ TEST(Tracker, PyramidFollowsATenPixelJumpTheSingleLevelTrackerLoses) {
   const cv::Mat texture = test::makeTexture({320, 320}, 44);
   const cv::Mat first = test::shifted(texture, 0, 0);
   const cv::Mat jumped = test::shifted(texture, 10.0, 4.0);
-  int good_single = 0, good_pyramid = 0;
+  int good_single = 0, good_pyramid = 0, in_view = 0;
   for (const int levels : {1, 3}) {
     Tracker tracker({.max_features = 20, .window = 21, .levels = levels});
     tracker.start(first);
@@ -123,12 +127,16 @@ TEST(Tracker, PyramidFollowsATenPixelJumpTheSingleLevelTrackerLoses) {
     for (const auto& f : tracker.features()) {
       const bool good = f.tracked() && (f.position_px - f.first_px - Vec2(10.0, 4.0)).norm() < 0.1;
       (levels == 1 ? good_single : good_pyramid) += good ? 1 : 0;
+      const Vec2 moved = f.first_px + Vec2(10.0, 4.0);
+      if (levels == 3 && moved.x() < 320 - 13 && moved.y() < 320 - 13) ++in_view;
       if (!f.tracked()) {
         EXPECT_NE(f.reason, LossReason::none);
       }
     }
   }
-  EXPECT_GE(good_pyramid, 18);
+  // Features whose window the jump carries out of the image are lost (left_image), not counted.
+  EXPECT_GE(good_pyramid, in_view - 1);
+  EXPECT_GE(in_view, 12);
   EXPECT_LE(good_single, 5);
 }
 
@@ -192,40 +200,44 @@ TEST(Tracker, ViSPMire2TracksFiftyFramesOnAPlane) {
     std::snprintf(name, sizeof(name), "image.%04d.pgm", i);
     return cv::imread((dir / name).string(), cv::IMREAD_GRAYSCALE);
   };
-  Tracker tracker({.max_features = 20, .window = 21, .levels = 3});
   const cv::Mat first = frame(1);
   ASSERT_FALSE(first.empty());
-  ASSERT_EQ(tracker.start(first).n_tracked, 20);
-  for (int i = 2; i <= 51; ++i) tracker.track(frame(i));
-  std::string lost;
-  for (const auto& f : tracker.features()) {
-    if (!f.tracked()) lost += " " + std::to_string(f.id) + ":" + std::string(toString(f.reason)) + "@" + std::to_string(f.lost_frame) + "(" + std::to_string(f.residual) + ")";
-  }
-  EXPECT_GE(tracker.summary().n_tracked, 12) << "lost:" << lost;
-
   // The target is planar: first -> current positions of the tracked features are related by a
-  // homography. The features X84 dropped had drifted off it (moving objects, edges).
-  const camera::Intrinsics K{.alpha_x = 600, .alpha_y = 600, .x0 = first.cols / 2.0, .y0 = first.rows / 2.0,
-                             .width = first.cols, .height = first.rows};
-  std::vector<Vec2> m_d, m_c;
-  for (const auto& f : tracker.features()) {
-    if (!f.tracked()) continue;
-    m_d.push_back(camera::normalisedFromPixel(K, f.first_px));
-    m_c.push_back(camera::normalisedFromPixel(K, f.position_px));
+  // homography; its RMS residual measures how consistently the features were tracked. With the
+  // block-scored selection all 20 features lie on the plane, so every X84 reject of the thesis's
+  // tracker (frame to frame, X84 on one frame) is a feature dropped while still on the plane;
+  // the default tracker (reference registration, X84 over 3 frames) keeps more of them.
+  const TrackerOptions thesis{.max_features = 20, .window = 21, .levels = 3, .photometric_normalisation = false,
+                              .reference_registration = false, .x84_frames = 1};
+  const TrackerOptions defaults{.max_features = 20, .window = 21};
+  int kept[2] = {0, 0};
+  double rms[2] = {0, 0};
+  for (const int mode : {0, 1}) {
+    Tracker tracker(mode == 0 ? defaults : thesis);
+    ASSERT_EQ(tracker.start(first).n_tracked, 20);
+    for (int i = 2; i <= 51; ++i) tracker.track(frame(i));
+    std::string lost;
+    for (const auto& f : tracker.features()) {
+      if (!f.tracked()) lost += " " + std::to_string(f.id) + ":" + std::string(toString(f.reason)) + "@" + std::to_string(f.lost_frame) + "(" + std::to_string(f.residual) + ")";
+    }
+    kept[mode] = tracker.summary().n_tracked;
+    EXPECT_GE(kept[mode], 12) << "lost:" << lost;
+    const camera::Intrinsics K{.alpha_x = 600, .alpha_y = 600, .x0 = first.cols / 2.0, .y0 = first.rows / 2.0,
+                               .width = first.cols, .height = first.rows};
+    std::vector<Vec2> m_d, m_c;
+    for (const auto& f : tracker.features()) {
+      if (!f.tracked()) continue;
+      m_d.push_back(camera::normalisedFromPixel(K, f.first_px));
+      m_c.push_back(camera::normalisedFromPixel(K, f.position_px));
+    }
+    const auto fit = geometry::fitHomographyDlt(m_d, m_c);
+    ASSERT_TRUE(fit.has_value()) << fit.message();
+    rms[mode] = fit->rms_transfer_error * K.alpha_x;
+    EXPECT_LT(rms[mode], 0.5);
   }
-  const auto fit = geometry::fitHomographyDlt(m_d, m_c);
-  ASSERT_TRUE(fit.has_value()) << fit.message();
-  const double rms_px = fit->rms_transfer_error * K.alpha_x;
-  EXPECT_LT(rms_px, 0.5);
-  int off_plane = 0;
-  for (const auto& f : tracker.features()) {
-    if (f.reason != LossReason::x84_outlier) continue;
-    const Vec2 predicted = camera::pixelFromNormalised(K, geometry::transferPoint(fit->H, camera::normalisedFromPixel(K, f.first_px)));
-    off_plane += (predicted - f.position_px).norm() > 2.0 ? 1 : 0;
-  }
-  EXPECT_GE(off_plane, 3);
-  std::printf("mire-2: %d of 20 tracked after 50 frames, homography RMS %.3f px, %d X84 rejects off the plane\n",
-              tracker.summary().n_tracked, rms_px, off_plane);
+  std::printf("mire-2 after 50 frames: defaults %d of 20 tracked, homography RMS %.3f px; thesis tracker %d, %.3f px\n",
+              kept[0], rms[0], kept[1], rms[1]);
+  EXPECT_GE(kept[0], kept[1]);
 }
 
 }  // namespace seahold::tracking

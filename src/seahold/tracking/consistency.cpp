@@ -50,6 +50,7 @@ bool makeAffineTemplate(const cv::Mat& first, const Vec2& first_px, int window, 
   }
   out.T_inv = ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity());
   out.G_inv = T.block<2, 2>(4, 4).inverse();  // positive definite: a principal block of T
+  out.position_inflation = out.T_inv.block<2, 2>(4, 4).trace() / out.G_inv.trace();
   out.mean = sum / static_cast<double>(n);
   out.sd = std::sqrt(std::max(0.0, sum2 / static_cast<double>(n) - out.mean * out.mean));
   out.A.setIdentity();

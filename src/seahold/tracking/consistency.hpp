@@ -35,6 +35,9 @@ struct AffineTemplate {
   std::vector<float> intensity, grad_u, grad_v;  ///< row-major window, grey and grey/px
   Eigen::Matrix<double, 6, 6> T_inv = Eigen::Matrix<double, 6, 6>::Zero();  ///< T^-1 of (5.6)
   Eigen::Matrix2d G_inv = Eigen::Matrix2d::Zero();  ///< G^-1 of (5.7): the translational block of T
+  /// trace of the translation block of T^-1 over trace G^-1 (>= 1): how much noisier the affine
+  /// fit's position is than the translational one's on this window (large on straight edges).
+  double position_inflation = 1.0;
   double mean = 0.0, sd = 0.0;                   ///< of the window intensities
   /// Current warp: pixel in the current frame = A xi + d; A = I2, d = first position at the start.
   Eigen::Matrix2d A = Eigen::Matrix2d::Identity();

@@ -105,6 +105,7 @@ KltResult KltTracker::track(const Pyramid& prev, const Pyramid& cur, const Vec2&
     const float mean_t = sum_t * inv_n;
     const float sd_t = std::sqrt(std::max(0.0f, sum_t2 * inv_n - mean_t * mean_t));
 
+    const Vec2 q_start = q;
     double step = 0.0;
     int it = 0;
     double residual2 = 0.0;
@@ -113,7 +114,9 @@ KltResult KltTracker::track(const Pyramid& prev, const Pyramid& cur, const Vec2&
       if (patchInside(J, jx, jy, w, w)) {
         samplePatch(J, jx, jy, w, w, j_.data());
       } else if (finest) {
-        result.reason = LossReason::left_image;
+        // Leaving the image within half a window of where this level started is the feature
+        // leaving; wandering out from further inside is the iterations diverging.
+        result.reason = (q - q_start).norm() <= 0.5 * w ? LossReason::left_image : LossReason::diverged;
         result.position_px = q;
         return result;
       } else {

@@ -59,7 +59,10 @@ std::optional<std::string> TrackerOptions::validate() const {
 SelectionOptions TrackerOptions::selection() const {
   return {.max_features = max_features,
           .window = window,
+          .block = selection_block,
           .min_distance = min_distance,
+          .grid = grid,
+          .per_cell = per_cell,
           .quality_level = quality_level,
           .min_eigen = min_eigen,
           .border = 2};
@@ -134,6 +137,7 @@ const FrameSummary& Tracker::start(const cv::Mat& first) {
   monitored_.reserve(capacity);
   scratch_.reserve(capacity);
   candidates_.reserve(capacity);
+  existing_.reserve(capacity);
   summary_.n_tracked = static_cast<int>(features_.size());
   started_ = true;
   return summary_;
@@ -147,7 +151,8 @@ AffineFitResult Tracker::registerToReference(const cv::Mat& current, AffineTempl
   const AffineFitResult affine = fitAffine(current, t, affine_options_);
   const double rt2 = translational.residual * translational.residual;
   if (affine.inside && affine.converged &&
-      (!translational.converged || affine.residual * affine.residual < (1.0 - options_.affine_gain) * rt2)) {
+      (!translational.converged ||
+       affine.residual * affine.residual < (1.0 - std::min(0.9, options_.affine_gain * t.position_inflation)) * rt2)) {
     f.affine_position = true;
     return affine;
   }
@@ -206,10 +211,12 @@ const FrameSummary& Tracker::track(const cv::Mat& frame) {
       const AffineFitResult fit = fitAffine(J, t, monitor);
       f.converged = fit.converged;
       if (!fit.inside) {
-        // The translational window is inside (the KLT step checked it): only the affine warp
-        // left the image, so the fit diverged; the feature itself did not leave.
+        // The translational window is inside (the KLT step just tracked it there): only the
+        // monitor's warp, which carries its deformation over frames, left the image. Its fit
+        // diverged (e.g. under a lamp change without normalisation); the feature did not leave.
         t.A = A0;
-        lose(f, warpInside(J, t, options_.window) ? LossReason::diverged : LossReason::left_image);
+        t.d = f.position_px;
+        lose(f, LossReason::diverged);
         continue;
       }
       f.residual = fit.residual;
@@ -251,10 +258,16 @@ int Tracker::reacquire(const cv::Mat& frame, const Mat3& H_cur_ref) {
   const Mat3 H_ref_cur = H_cur_ref.inverse();
   if (!H_ref_cur.allFinite()) return 0;
   const cv::Mat& ref = reference_.level(0);
-  const double spacing = std::max(options_.min_distance, static_cast<double>(options_.window));
+  // New features away from the tracked ones (by a window at least), where coverage is thin.
+  existing_.clear();
+  for (const Feature& f : features_) {
+    if (f.tracked()) existing_.push_back(f.position_px);
+  }
   SelectionOptions so = options_.selection();
-  so.max_features = 4 * options_.max_features;
-  const auto& candidates = selector_.select(frame, so);
+  so.min_distance = std::max(options_.min_distance, static_cast<double>(options_.window));
+  const int wanted = options_.max_features - tracked;
+  // Some candidates fail the registration or the consistency test: ask for twice as many.
+  const auto& candidates = selector_.select(frame, so, existing_, 2 * wanted);
 
   const double threshold = summary_.x84.applied ? summary_.x84.threshold : options_.admit_max_residual;
   const double max_residual = std::min(options_.admit_max_residual, threshold);
@@ -263,14 +276,6 @@ int Tracker::reacquire(const cv::Mat& frame, const Mat3& H_cur_ref) {
   for (const SelectedFeature& c : candidates) {
     if (tracked >= options_.max_features) break;
     const Vec2 p = c.position_px;
-    bool crowded = false;
-    for (const Feature& f : features_) {
-      if (f.tracked() && (f.position_px - p).norm() < spacing) {
-        crowded = true;
-        break;
-      }
-    }
-    if (crowded) continue;
     // Its reference position: mapped through H^-1, then its current window registered
     // directly against the reference image (no chaining of frame-to-frame motions).
     Vec2 x_ref;
