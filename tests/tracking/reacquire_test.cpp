@@ -16,7 +16,10 @@ const Vec2 kCentre(159.5, 119.5);
 const Vec2 kPhotoCentre(255.5, 255.5);
 
 #define REQUIRE_PHOTO(photo)                                                         \
-  if ((photo).empty()) GTEST_SKIP() << "data/textures/gravel.png not readable (SEAHOLD_DATA_DIR)"
+  if ((photo).empty()) {                                                             \
+    GTEST_SKIP() << "data/textures/gravel.png not readable (SEAHOLD_DATA_DIR)";      \
+  }                                                                                  \
+  static_assert(true)
 
 /// A flat grey block over `roi`: the features under it lose their texture.
 cv::Mat occlude(cv::Mat img, const cv::Rect& roi) {
@@ -112,7 +115,9 @@ TEST(Relocate, RestartsFromAHomographyAfterADropOut) {
   EXPECT_GE(e.n, 12);
   EXPECT_LT(e.max, 0.15);
   for (const Feature& f : tracker.features()) {
-    if (!f.tracked()) EXPECT_EQ(f.reason, LossReason::not_relocated);
+    if (!f.tracked()) {
+      EXPECT_EQ(f.reason, LossReason::not_relocated);
+    }
   }
   // Tracking goes on from the relocated frame.
   const Mat3 step = view(1.02) * view(0).inverse();
@@ -220,7 +225,7 @@ TEST(Reacquire, RepeatedLossesAndReacquisitionsAddNoBias) {
   printBiasRun(12, 410, with, without);
   EXPECT_GE(with.reacquired, 40);
   EXPECT_EQ(with.estimated, 410);
-  // Seed 11: 0.051 px at worst on the clear frames, 0.007 px between the final errors.
+  // Seed 11: 0.066 px at worst on the clear frames; final 0.020 px against 0.023 px without.
   EXPECT_LT(with.clear_max, 0.1);
   EXPECT_LT(with.clear_mean, without.mean + 0.02);
   EXPECT_LT(with.final, without.final + 0.02);

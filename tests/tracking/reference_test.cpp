@@ -23,7 +23,10 @@ TrackerOptions thesisOptions(int levels) {
 }
 
 #define REQUIRE_PHOTO(photo)                                                         \
-  if ((photo).empty()) GTEST_SKIP() << "data/textures/gravel.png not readable (SEAHOLD_DATA_DIR)"
+  if ((photo).empty()) {                                                             \
+    GTEST_SKIP() << "data/textures/gravel.png not readable (SEAHOLD_DATA_DIR)";      \
+  }                                                                                  \
+  static_assert(true)
 
 }  // namespace
 
@@ -237,7 +240,9 @@ TEST(ReferenceRegistration, AffinePositionIsGatedOnRepetitiveEdges) {
       EXPECT_LT(gated[roll], 1.25 * always[roll]) << name << " roll " << roll;
     }
     // On the bricks' straight edges the ungated affine position loses accuracy; the gate keeps it.
-    if (std::string(name) == "bricks") EXPECT_LT(gated[0], 0.6 * always[0]);
+    if (std::string(name) == "bricks") {
+      EXPECT_LT(gated[0], 0.6 * always[0]);
+    }
   }
 }
 

@@ -1,6 +1,8 @@
 #include "seahold/tracking/consistency.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -24,6 +26,8 @@ bool makeAffineTemplate(const cv::Mat& first, const Vec2& first_px, int window, 
   out.grad_v.resize(n);
   Eigen::Matrix<double, 6, 6> T = Eigen::Matrix<double, 6, 6>::Zero();
   double sum = 0, sum2 = 0;
+  std::fill(std::begin(out.sum_s), std::end(out.sum_s), 0.0);
+  std::fill(std::begin(out.sum_is), std::end(out.sum_is), 0.0);
   for (int r = 0; r < w; ++r) {
     const float* row = padded.data() + (r + 1) * wp + 1;
     const double v = r - h;
@@ -38,6 +42,10 @@ bool makeAffineTemplate(const cv::Mat& first, const Vec2& first_px, int window, 
       Eigen::Matrix<double, 6, 1> s;
       s << u * iu, v * iu, u * iv, v * iv, iu, iv;
       T.selfadjointView<Eigen::Lower>().rankUpdate(s);  // (5.6)
+      for (int m = 0; m < 6; ++m) {
+        out.sum_s[m] += s(m);
+        out.sum_is[m] += row[c] * s(m);
+      }
       sum += row[c];
       sum2 += static_cast<double>(row[c]) * row[c];
     }
@@ -52,6 +60,7 @@ bool makeAffineTemplate(const cv::Mat& first, const Vec2& first_px, int window, 
   out.G_inv = T.block<2, 2>(4, 4).inverse();  // positive definite: a principal block of T
   out.position_inflation = out.T_inv.block<2, 2>(4, 4).trace() / out.G_inv.trace();
   out.mean = sum / static_cast<double>(n);
+  out.sum_i2 = sum2;
   out.sd = std::sqrt(std::max(0.0, sum2 / static_cast<double>(n) - out.mean * out.mean));
   out.A.setIdentity();
   out.d = first_px;
@@ -78,27 +87,10 @@ AffineFitResult fitWarp(const cv::Mat& current, AffineTemplate& tmpl, const Affi
     const float a11 = static_cast<float>(tmpl.A(0, 0)), a12 = static_cast<float>(tmpl.A(0, 1));
     const float a21 = static_cast<float>(tmpl.A(1, 0)), a22 = static_cast<float>(tmpl.A(1, 1));
     const float d1 = static_cast<float>(tmpl.d.x()), d2 = static_cast<float>(tmpl.d.y());
-    float gain = 1.0f, offset = 0.0f;
-    if (options.photometric_normalisation) {
-      float s = 0, s2 = 0;
-      for (int r = 0; r < w; ++r) {
-        const float v = static_cast<float>(r - h);
-        for (int c = 0; c < w; ++c) {
-          const float u = static_cast<float>(c - h);
-          const float j = sampleBilinear(current, a11 * u + a12 * v + d1, a21 * u + a22 * v + d2);
-          s += j;
-          s2 += j * j;
-        }
-      }
-      const float mean_j = s / static_cast<float>(n);
-      const float sd_j = std::sqrt(std::max(0.0f, s2 / static_cast<float>(n) - mean_j * mean_j));
-      if (sd_j > 1e-3f) {
-        gain = static_cast<float>(tmpl.sd) / sd_j;
-        offset = static_cast<float>(tmpl.mean) - gain * mean_j;
-      }
-    }
-    float b[6] = {0, 0, 0, 0, 0, 0};
-    float r2 = 0;
+    // One pass: with e = g J + o - I, sum_W e s = g sum J s + o sum s - sum I s, and the
+    // residual follows from sum J, sum J^2 and sum J I; g, o normalise J to I's mean and s.d.
+    float js[6] = {0, 0, 0, 0, 0, 0};
+    double sj = 0, sj2 = 0, sji = 0;
     const unsigned char* data = current.ptr<unsigned char>(0);
     const std::size_t step = current.step[0];
     for (int r = 0; r < w; ++r) {
@@ -109,29 +101,48 @@ AffineFitResult fitWarp(const cv::Mat& current, AffineTemplate& tmpl, const Affi
       const float* gu = tmpl.grad_u.data() + r * w;
       const float* gv = tmpl.grad_v.data() + r * w;
       float bu0 = 0, bv0 = 0, bu = 0, bv = 0;
+      double rj = 0, rj2 = 0, rji = 0;
       for (int c = 0; c < w; ++c, x += a11, y += a21) {
         const int i = static_cast<int>(x), j = static_cast<int>(y);
         const float fx = x - static_cast<float>(i), fy = y - static_cast<float>(j);
         const unsigned char* p0 = data + static_cast<std::size_t>(j) * step + i;
         const unsigned char* p1 = p0 + step;
         const float jv = (1.0f - fy) * (p0[0] + fx * (p0[1] - p0[0])) + fy * (p1[0] + fx * (p1[1] - p1[0]));
-        const float e = gain * jv + offset - tr[c];
-        const float eu = e * gu[c], ev = e * gv[c];
+        const float eu = jv * gu[c], ev = jv * gv[c];
         const float u = static_cast<float>(c - h);
         bu0 += u * eu;
         bu += eu;
         bv0 += u * ev;
         bv += ev;
-        r2 += e * e;
+        rj += jv;
+        rj2 += static_cast<double>(jv) * jv;
+        rji += static_cast<double>(jv) * tr[c];
       }
-      b[0] += bu0;
-      b[1] += v * bu;
-      b[2] += bv0;
-      b[3] += v * bv;
-      b[4] += bu;
-      b[5] += bv;
+      js[0] += bu0;
+      js[1] += v * bu;
+      js[2] += bv0;
+      js[3] += v * bv;
+      js[4] += bu;
+      js[5] += bv;
+      sj += rj;
+      sj2 += rj2;
+      sji += rji;
     }
-    result.rms_grey = std::sqrt(r2 / static_cast<float>(n));
+    double gain = 1.0, offset = 0.0;
+    if (options.photometric_normalisation) {
+      const double mean_j = sj / n;
+      const double sd_j = std::sqrt(std::max(0.0, sj2 / n - mean_j * mean_j));
+      if (sd_j > 1e-3) {
+        gain = tmpl.sd / sd_j;
+        offset = tmpl.mean - gain * mean_j;
+      }
+    }
+    double b[6];
+    for (int m = 0; m < 6; ++m) b[m] = gain * js[m] + offset * tmpl.sum_s[m] - tmpl.sum_is[m];
+    const double sum_i = tmpl.mean * n;
+    const double r2 = std::max(0.0, gain * gain * sj2 + 2.0 * gain * offset * sj - 2.0 * gain * sji +
+                                        n * offset * offset - 2.0 * offset * sum_i + tmpl.sum_i2);
+    result.rms_grey = std::sqrt(r2 / n);
     result.residual = result.rms_grey / std::max(tmpl.sd, 1e-6);
     result.iterations = it + 1;
     double change = 0.0;

@@ -39,6 +39,9 @@ struct AffineTemplate {
   /// fit's position is than the translational one's on this window (large on straight edges).
   double position_inflation = 1.0;
   double mean = 0.0, sd = 0.0;                   ///< of the window intensities
+  /// sum_W s and sum_W I s (s of (5.6)), sum_W I^2: with them one pass over the warped window
+  /// gives the normal equations and the residual for any gain and offset.
+  double sum_s[6] = {0, 0, 0, 0, 0, 0}, sum_is[6] = {0, 0, 0, 0, 0, 0}, sum_i2 = 0.0;
   /// Current warp: pixel in the current frame = A xi + d; A = I2, d = first position at the start.
   Eigen::Matrix2d A = Eigen::Matrix2d::Identity();
   Vec2 d = Vec2::Zero();
