@@ -1,6 +1,7 @@
 #include "seahold/tracking/klt.hpp"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "seahold/tracking/selection.hpp"
 #include "texture.hpp"
@@ -25,6 +26,25 @@ Pair makePair(const cv::Mat& texture, double du, double dv, int levels, int wind
 }
 
 }  // namespace
+
+TEST(Pyramid, LevelsEqualCvPyrDownExactly) {
+  for (const cv::Size size : {cv::Size(320, 240), cv::Size(201, 97), cv::Size(7, 5), cv::Size(12, 9)}) {
+    cv::Mat img(size, CV_8UC1);
+    cv::randu(img, 0, 256);
+    Pyramid p;
+    p.build(img, 4);
+    cv::Mat expected = img;
+    // Equal wherever the level reduced has at least 3 pixels each way (cv::pyrDown treats
+    // narrower images specially; the tracker's levels are never that small).
+    for (int l = 1; l < 4 && expected.cols >= 3 && expected.rows >= 3; ++l) {
+      cv::Mat next;
+      cv::pyrDown(expected, next, cv::Size((expected.cols + 1) / 2, (expected.rows + 1) / 2));
+      expected = next;
+      ASSERT_EQ(p.level(l).size(), expected.size()) << size << " level " << l;
+      EXPECT_EQ(cv::norm(p.level(l), expected, cv::NORM_INF), 0.0) << size << " level " << l;
+    }
+  }
+}
 
 TEST(Klt, RecoversSubPixelShiftsOfAnExactlyShiftedTexture) {
   const cv::Mat first = test::wavesImage({200, 200}, 0.0, 0.0, 21);

@@ -2,7 +2,10 @@
 // kept through lamp dimming, accuracy against OpenCV's pyramidal Lucas-Kanade, and X84 judging
 // converged registrations only. Sequences are a real photograph warped by known homographies
 // (warped_photo.hpp), so every error is against ground truth.
+#include <atomic>
 #include <cstdio>
+#include <cstdlib>
+#include <new>
 
 #include <gtest/gtest.h>
 
@@ -243,6 +246,41 @@ TEST(ReferenceRegistration, AffinePositionIsGatedOnRepetitiveEdges) {
     if (std::string(name) == "bricks") {
       EXPECT_LT(gated[0], 0.6 * always[0]);
     }
+  }
+}
+
+}  // namespace seahold::tracking
+
+// Steady state allocates nothing: operator new is counted around 20 track() calls.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace seahold::tracking {
+
+TEST(ReferenceRegistration, SteadyStateTrackingAllocatesNothing) {
+  const cv::Mat photo = test::gravelPhoto();
+  REQUIRE_PHOTO(photo);
+  std::vector<cv::Mat> frames;
+  for (int k = 0; k <= 25; ++k) {
+    frames.push_back(test::render(photo, test::viewOf(kPhotoCentre + Vec2(0.5 * k, 0.3 * k), 0.003 * k, 1.0, kCentre), kSize));
+  }
+  for (const int levels : {1, 3}) {
+    Tracker tracker({.levels = levels});
+    tracker.start(frames[0]);
+    for (int k = 1; k <= 5; ++k) tracker.track(frames[static_cast<std::size_t>(k)]);
+    const long before = g_allocations.load();
+    for (int k = 6; k <= 25; ++k) tracker.track(frames[static_cast<std::size_t>(k)]);
+    EXPECT_EQ(g_allocations.load() - before, 0) << levels << " levels";
+    EXPECT_GE(tracker.summary().n_tracked, 15);
   }
 }
 

@@ -27,7 +27,38 @@ void Pyramid::build(const cv::Mat& frame, int levels) {
   frame.copyTo(levels_[0]);
   for (int l = 1; l < levels; ++l) {
     const cv::Mat& fine = levels_[static_cast<std::size_t>(l - 1)];
-    cv::pyrDown(fine, levels_[static_cast<std::size_t>(l)], cv::Size((fine.cols + 1) / 2, (fine.rows + 1) / 2));
+    cv::Mat& coarse = levels_[static_cast<std::size_t>(l)];
+    const int cols = (fine.cols + 1) / 2, rows = (fine.rows + 1) / 2;
+    coarse.create(rows, cols, CV_8UC1);  // no-op when the size is unchanged
+    // cv::pyrDown: [1 4 6 4 1] / 16 in each direction, reflect-101 border, (sum + 128) >> 8.
+    auto reflect = [](int i, int n) { return n == 1 ? 0 : i < 0 ? -i : i >= n ? 2 * n - 2 - i : i; };
+    rows_.resize(static_cast<std::size_t>(fine.rows) * cols);
+    for (int r = 0; r < fine.rows; ++r) {
+      const unsigned char* src = fine.ptr<unsigned char>(r);
+      int* h = rows_.data() + static_cast<std::ptrdiff_t>(r) * cols;
+      for (int x = 0; x < cols; ++x) {
+        const int c = 2 * x;
+        if (c >= 2 && c + 2 < fine.cols) {
+          h[x] = src[c - 2] + 4 * src[c - 1] + 6 * src[c] + 4 * src[c + 1] + src[c + 2];
+        } else {
+          const int n = fine.cols;
+          h[x] = src[reflect(c - 2, n)] + 4 * src[reflect(c - 1, n)] + 6 * src[reflect(c, n)] +
+                 4 * src[reflect(c + 1, n)] + src[reflect(c + 2, n)];
+        }
+      }
+    }
+    for (int y = 0; y < rows; ++y) {
+      const int r = 2 * y, n = fine.rows;
+      const int* h0 = rows_.data() + static_cast<std::ptrdiff_t>(reflect(r - 2, n)) * cols;
+      const int* h1 = rows_.data() + static_cast<std::ptrdiff_t>(reflect(r - 1, n)) * cols;
+      const int* h2 = rows_.data() + static_cast<std::ptrdiff_t>(reflect(r, n)) * cols;
+      const int* h3 = rows_.data() + static_cast<std::ptrdiff_t>(reflect(r + 1, n)) * cols;
+      const int* h4 = rows_.data() + static_cast<std::ptrdiff_t>(reflect(r + 2, n)) * cols;
+      unsigned char* dst = coarse.ptr<unsigned char>(y);
+      for (int x = 0; x < cols; ++x) {
+        dst[x] = static_cast<unsigned char>((h0[x] + 4 * h1[x] + 6 * h2[x] + 4 * h3[x] + h4[x] + 128) >> 8);
+      }
+    }
   }
   n_levels_ = levels;
 }

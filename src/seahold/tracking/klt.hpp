@@ -41,7 +41,8 @@ struct KltOptions {
 };
 
 /// An image pyramid whose levels keep their storage across frames of the same size:
-/// level 0 is a copy of the frame, level l+1 = cv::pyrDown(level l).
+/// level 0 is a copy of the frame, level l+1 = cv::pyrDown(level l) (the same 5 x 5 binomial
+/// kernel, reflect-101 border and rounding, computed here into kept buffers: no allocation).
 class Pyramid {
  public:
   void build(const cv::Mat& frame, int levels);
@@ -50,11 +51,13 @@ class Pyramid {
   cv::Size size() const { return levels_.empty() ? cv::Size() : levels_[0].size(); }
   void swap(Pyramid& other) noexcept {
     levels_.swap(other.levels_);
+    rows_.swap(other.rows_);
     std::swap(n_levels_, other.n_levels_);
   }
 
  private:
   std::vector<cv::Mat> levels_;
+  std::vector<int> rows_;  ///< horizontally filtered and decimated rows of the level being reduced
   int n_levels_ = 0;
 };
 
