@@ -12,6 +12,9 @@ tracker:
   selection_block: 13        # the thesis's selection: G scored over the window, no bucketing
   grid: 0
   levels: 1
+  photometric: false         # the thesis's tracker: frame to frame, no normalisation, X84 on one frame
+  reference: false
+  x84_frames: 1
 image:
   bounded: true
 current: [-0.5, -0.1, 0.0]

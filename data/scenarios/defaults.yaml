@@ -30,12 +30,16 @@ seabed:                      # the rendered scene (sensor: images)
 tracker:                     # the feature tracker (sensor: images)
   features: 60               # N of R4.1, [4, 1000]; the thesis's 20 in the ch7-* presets
   window: 21                 # odd tracking window, 7..25 px (R4.4)
-  levels: 1                  # pyramid levels, 1..6 (R4.5)
+  levels: 3                  # pyramid levels, 1..6 (R4.5; 1 = the thesis's single-resolution tracker)
   selection_block: 5         # odd Shi-Tomasi scoring block, 3..window px; the window's lambda_min is only an acceptance test
   min_distance: 10.0         # px between two selected features, [0, 1000]
   grid: 4                    # 0..64; 0: off; > 0: at most ceil(features / grid^2) features in each cell of a grid x grid bucketing
   x84: true
-  photometric: false
+  photometric: true          # gain + offset per window (R4.6); false = the thesis's tracker
+  reference: true            # register each feature against its first-frame window (no drift); false = frame to frame (the thesis)
+  x84_frames: 3              # 1..1000 consecutive X84 outlier frames before a feature is dropped (1 = the thesis)
+  reacquire: false           # add features where coverage is thin when fewer than reacquire_below are tracked
+  reacquire_below: 10        # 1..tracker.features
 video: false                 # write camera.mp4 with tracked, desired and lost features (sensor: images)
 image:
   bounded: false             # false: infinite image plane (the thesis's ch. 6 simulations)

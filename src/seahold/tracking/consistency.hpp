@@ -34,7 +34,14 @@ namespace seahold::tracking {
 struct AffineTemplate {
   std::vector<float> intensity, grad_u, grad_v;  ///< row-major window, grey and grey/px
   Eigen::Matrix<double, 6, 6> T_inv = Eigen::Matrix<double, 6, 6>::Zero();  ///< T^-1 of (5.6)
+  Eigen::Matrix2d G_inv = Eigen::Matrix2d::Zero();  ///< G^-1 of (5.7): the translational block of T
+  /// trace of the translation block of T^-1 over trace G^-1 (>= 1): how much noisier the affine
+  /// fit's position is than the translational one's on this window (large on straight edges).
+  double position_inflation = 1.0;
   double mean = 0.0, sd = 0.0;                   ///< of the window intensities
+  /// sum_W s and sum_W I s (s of (5.6)), sum_W I^2: with them one pass over the warped window
+  /// gives the normal equations and the residual for any gain and offset.
+  double sum_s[6] = {0, 0, 0, 0, 0, 0}, sum_is[6] = {0, 0, 0, 0, 0, 0}, sum_i2 = 0.0;
   /// Current warp: pixel in the current frame = A xi + d; A = I2, d = first position at the start.
   Eigen::Matrix2d A = Eigen::Matrix2d::Identity();
   Vec2 d = Vec2::Zero();
@@ -55,6 +62,17 @@ struct AffineFitResult {
   bool inside = true;     ///< false if the warped window left the current frame
   bool converged = false;
 };
+
+/// Translational registration against the reference window warped by the current A (kept
+/// fixed): minimises sum_W (J(A (xi + t) + d) - I(xi))^2 over t by inverse compositional
+/// Gauss-Newton with the template's G of (5.7), d <- d - A G^-1 e. This is the translational
+/// tracker of (5.7) run against the first frame's window instead of the previous frame's, so
+/// its error does not accumulate over frames. `max_iterations` and `epsilon` (px) as for the
+/// affine fit. Allocates nothing. Precondition: current is CV_8UC1 and tmpl.valid.
+AffineFitResult fitTranslation(const cv::Mat& current, AffineTemplate& tmpl, const AffineFitOptions& options);
+
+/// True when the window warped by (tmpl.A, tmpl.d) and its bilinear support lie in `current`.
+bool warpInside(const cv::Mat& current, const AffineTemplate& tmpl, int window);
 
 /// Builds the template of a feature at first_px in the first frame. Allocates (done once per
 /// feature, at selection). Returns false if the window and its rim do not fit in the image.
