@@ -32,7 +32,7 @@ include(cmake/seahold_module.cmake)
 
 # Modules in data-flow order; each folder defines seahold_<module> and seahold::<module>.
 # SEAHOLD_MODULES restricts the build to some of them (and their tests), for partial builds.
-set(SEAHOLD_ALL_MODULES core vehicle rig camera geometry scene tracking servo io sim experiments)
+set(SEAHOLD_ALL_MODULES core vehicle rig camera geometry scene tracking servo io sim sitl experiments)
 set(SEAHOLD_MODULES "${SEAHOLD_ALL_MODULES}" CACHE STRING "Modules to build")
 foreach(module ${SEAHOLD_ALL_MODULES})
   if(module IN_LIST SEAHOLD_MODULES AND EXISTS ${CMAKE_SOURCE_DIR}/src/seahold/${module}/CMakeLists.txt)

@@ -10,7 +10,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy
   clang libclang-rt-14-dev
+  nodejs
 )
+# The MCAP reader test runs @mcap/core under Node.js (tests/mcap_reader). Debian ships npm as its
+# own package; a NodeSource nodejs already holds npm and conflicts with Debian's.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

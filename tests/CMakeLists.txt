@@ -1,5 +1,5 @@
 # One folder per module, mirroring src/seahold; each folder adds its own seahold_test() targets.
-foreach(module core vehicle rig camera geometry scene tracking servo io sim experiments apps)
+foreach(module core vehicle rig camera geometry scene tracking servo io sim sitl experiments apps)
   if((module IN_LIST SEAHOLD_MODULES OR module STREQUAL "apps") AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,3 +1,3 @@
-add_executable(seahold main.cpp run_folder.cpp cmd_run.cpp cmd_sweep.cpp cmd_reproduce.cpp cmd_render.cpp cmd_track.cpp)
-target_link_libraries(seahold PRIVATE seahold::experiments seahold::sim seahold::io seahold::scene seahold::tracking
+add_executable(seahold main.cpp run_folder.cpp cmd_run.cpp cmd_sweep.cpp cmd_reproduce.cpp cmd_render.cpp cmd_track.cpp cmd_sitl.cpp)
+target_link_libraries(seahold PRIVATE seahold::experiments seahold::sitl seahold::sim seahold::io seahold::scene seahold::tracking
                       seahold::geometry CLI11::CLI11 spdlog::spdlog fmt::fmt ${OpenCV_LIBS})

@@ -1,4 +1,4 @@
-// seahold run [SCENARIO.yaml] [--preset NAME] [--set key=value ...] [--out DIR] [--force] [--figures]
+// seahold run [SCENARIO.yaml] [--preset NAME] [--set key=value ...] [--out DIR] [--force] [--figures] [--mcap]
 // The run holds an exclusive lock on its folder; a folder that holds an earlier run is refused
 // unless --force, which removes that run's files first (run_folder.hpp).
 #include <unistd.h>
@@ -28,6 +28,7 @@ struct RunArgs {
   std::string out;
   bool figures = false;
   bool force = false;
+  bool mcap = false;
 };
 
 void runCommand(const RunArgs& a) {
@@ -46,6 +47,7 @@ void runCommand(const RunArgs& a) {
   sim::RunOptions opt;
   opt.out_dir = out;
   opt.stop = &stopRequested();
+  opt.mcap = a.mcap;
   if (::isatty(::fileno(stderr))) {
     opt.progress = [](double t, double duration) {
       std::fprintf(stderr, "\r  t = %7.1f / %.0f s", t, duration);
@@ -70,6 +72,7 @@ void registerRunCommand(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--out", args->out, "Run folder (default runs/<scenario>-<timestamp>)");
   cmd->add_flag("--force", args->force, "Remove the files of an earlier run in --out first (else it is refused)");
+  cmd->add_flag("--mcap", args->mcap, "Also write run.mcap (Foxglove's MCAP log) beside the CSVs");
   cmd->add_flag("--figures", args->figures, "Draw figures/*.png (needs /usr/bin/python3 with matplotlib)");
   cmd->callback([args] { runCommand(*args); });
 }

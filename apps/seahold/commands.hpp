@@ -16,5 +16,6 @@ void registerSweepCommand(CLI::App& app);
 void registerReproduceCommand(CLI::App& app);
 void registerRenderCommand(CLI::App& app);
 void registerTrackCommand(CLI::App& app);
+void registerSitlCommand(CLI::App& app);
 
 }  // namespace seahold::app

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   app::registerReproduceCommand(cli);
   app::registerRenderCommand(cli);
   app::registerTrackCommand(cli);
+  app::registerSitlCommand(cli);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr std::size_t kMaxNameBytes = 128;
-const char* const kRunFiles[] = {"scenario.yaml", "timeseries.csv", "features.csv", "summary.json", "camera.mp4",
+const char* const kRunFiles[] = {"scenario.yaml", "timeseries.csv", "features.csv", "summary.json", "camera.mp4", "run.mcap",
                                  "figures"};
 }  // namespace
 

@@ -70,6 +70,10 @@ settle_window: 100.0         # the final window over which "held" is judged (A4)
 settle_dwell: 30.0           # a settling time counts only if the position then stays in the 1 cm band this long (A4), s
 max_limit_cycle: 0.10        # held needs the peak-to-peak position of every axis over the final window within this, else oscillating (A4), m
 seed: 1
+sitl:                        # `seahold sitl` (ArduPilot's JSON SITL backend)
+  channels: {}               # thruster name -> servo channel 1..32, e.g. {port: 1, starboard: 2, gamma: 3, alpha: 4};
+                             # {} : the vehicle's thruster i on channel i + 1. PWM 1100..1900 us, neutral 1500 +- 25 us
+                             # (sitl/channel_map.hpp); --set gives the whole map: --set 'sitl.channels={port: 2, ...}'
 faults: []                   # faults injected into the loop, each {type, start (s), duration (s), severity},
                              # active for start <= t < start + duration; severity by type (default 1):
   # dropped_frames  no image: the sensor gives nothing (severity unused)

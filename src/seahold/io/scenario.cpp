@@ -226,6 +226,10 @@ Scenario loadScenario(const ScenarioRequest& request) {
   sc.max_limit_cycle = r.positive("max_limit_cycle");
   sc.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1L << 53)));
   sc.faults = parseFaults(r, sc.sensor == Sensor::Images);
+  for (const auto& kv : r.node("sitl.channels")) {
+    const std::string thruster = kv.first.Scalar();
+    sc.sitl_channels.emplace_back(thruster, static_cast<int>(r.integer("sitl.channels." + thruster, 1, 32)));
+  }
 
   if (c.scheme == Scheme::GroundTruthPid && sc.plant == Plant::Rig)
     r.fail("control.scheme", "gt-pid", "the vehicle plant: the ground-truth PID of (7.1) runs on the model alone");

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "seahold/camera/pinhole.hpp"
@@ -116,6 +117,9 @@ struct Scenario {
   double max_limit_cycle = 0.10;   ///< peak to peak over the final window beyond which a run oscillates, m
   std::uint64_t seed = 1;
   std::vector<Fault> faults;  ///< in file order
+  /// `seahold sitl`: thruster name -> ArduPilot servo channel (1..32); empty: thruster i on
+  /// channel i + 1 (sitl/channel_map.hpp checks the names against the vehicle).
+  std::vector<std::pair<std::string, int>> sitl_channels;
 
   std::string resolved_yaml;  ///< the fully merged scenario, written to the run folder
 };

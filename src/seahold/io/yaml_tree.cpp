@@ -78,7 +78,12 @@ void checkAgainstSchema(const YAML::Node& overlay, const YAML::Node& schema, con
       throw InputError(source, path, "(unknown key)", "one of the keys [" + known + "]");
     }
     const YAML::Node& value = kv.second;
-    if (expected.IsMap()) {
+    if (expected.IsMap() && expected.size() == 0) {  // an empty map in the schema: free keys, scalar values
+      if (!value.IsMap()) throw InputError(source, path, text(value), "a map of keys to single values");
+      for (const auto& e : value)
+        if (!e.second.IsScalar())
+          throw InputError(source, path + "." + keyText(e.first, source, path), text(e.second), "a single value");
+    } else if (expected.IsMap()) {
       checkAgainstSchema(value, expected, source, path);
     } else if (expected.IsSequence()) {
       if (!value.IsSequence()) throw InputError(source, path, text(value), "a list like " + text(expected));

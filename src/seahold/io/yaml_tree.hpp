@@ -22,7 +22,8 @@ struct LayeredYaml {
 };
 
 /// Checks overlay's keys and shapes against schema (maps must be maps, sequences sequences,
-/// scalars scalars; a null schema value accepts a scalar). Throws InputError naming source.
+/// scalars scalars; a null schema value accepts a scalar; an empty map accepts a map of any keys to
+/// scalars, e.g. sitl.channels). Throws InputError naming source.
 void checkAgainstSchema(const YAML::Node& overlay, const YAML::Node& schema, const std::string& source,
                         const std::string& prefix = "");
 

@@ -15,8 +15,10 @@
 #include "seahold/sim/controller.hpp"
 #include "seahold/sim/fault_schedule.hpp"
 #include "seahold/sim/hold_policy.hpp"
+#include "seahold/sim/mcap_log.hpp"
 #include "seahold/sim/plant.hpp"
 #include "seahold/sim/sensor.hpp"
+#include "seahold/sim/station_displacement.hpp"
 #include "seahold/sim/timeseries.hpp"
 #include "seahold/vehicle/thrusters.hpp"
 
@@ -32,6 +34,7 @@ struct RunFolder {
   io::CsvWriter timeseries;
   io::CsvWriter features;
   std::unique_ptr<CameraVideo> video;
+  std::unique_ptr<McapLog> mcap;
   std::vector<double> row = std::vector<double>(timeseriesColumns().size());
   explicit RunFolder(const std::filesystem::path& dir)
       : timeseries(dir / "timeseries.csv", timeseriesColumns()),
@@ -61,6 +64,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     if (sc.video && tracked)
       folder->video = std::make_unique<CameraVideo>(*options.out_dir / "camera.mp4", 1.0 / ctl.Ts,
                                                     cv::Size(sc.camera.width, sc.camera.height));
+    if (options.mcap) folder->mcap = std::make_unique<McapLog>(*options.out_dir / "run.mcap", sc.video && tracked);
   }
 
   std::deque<Vec4> pending(static_cast<std::size_t>(ctl.delay), Vec4::Zero());  // R5.6, A13
@@ -125,6 +129,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     // Estimator and law; a failure stops the run with its reason. Without a fresh measurement
     // the law is not run and its last command is held.
     ControlOutput control;
+    std::optional<Pose> wMc_estimated;  // the homography's pose of the vehicle (run.mcap)
     const Vec2 position_error = state.eta.head<2>() - sc.eta0.head<2>();
     std::optional<std::string> no_command;  // why the law gave no command
     if (!controller.needs().image()) {
@@ -158,6 +163,8 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
                                       .velocity_W = plant.velocityW(),
                                       .dstar_factor = af.dstar_factor});
         if (!cmd) no_command = std::string(cmd.message());
+        if (controller.needs().decomposition())
+          wMc_estimated = poseFromEta(sc.eta0) * stationDisplacement(est->motion, ctl.dstar);
         if (cmd) {
           control = *cmd;
           hold.fresh(control);
@@ -175,15 +182,15 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
                          .integral = control.integral, .U = U});
 
     if (folder) {
-      timeseriesValues({.t_s = t,
-                        .eta = state.eta,
-                        .nu = state.nu,
-                        .U = U,
-                        .e = control.e,
-                        .n_features = obs.num_visible,
-                        .fault = af.any,
-                        .fresh_measurement = fresh},
-                       folder->row);
+      const TimeseriesRow row{.t_s = t,
+                              .eta = state.eta,
+                              .nu = state.nu,
+                              .U = U,
+                              .e = control.e,
+                              .n_features = obs.num_visible,
+                              .fault = af.any,
+                              .fresh_measurement = fresh};
+      timeseriesValues(row, folder->row);
       folder->timeseries.row(folder->row);
       for (std::size_t i = 0; i < obs.size(); ++i) {
         const std::array<double, 7> f{t, double(i), obs.pixel[i].x(), obs.pixel[i].y(), obs.pixel_star[i].x(),
@@ -191,6 +198,9 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
         folder->features.row(f);
       }
       if (folder->video && seen) folder->video->add(sensor.images()->frame(), obs);
+      if (folder->mcap)
+        folder->mcap->add({.row = &row, .obs = seen ? &obs : nullptr, .wMc_estimated = wMc_estimated,
+                           .image = seen && sensor.images() ? &sensor.images()->frame() : nullptr});
       if (t >= next_flush) {
         folder->timeseries.flush();
         folder->features.flush();
@@ -229,6 +239,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     folder->timeseries.close();
     folder->features.close();
     if (folder->video) folder->video->close();
+    if (folder->mcap) folder->mcap->close();
     io::writeFileAtomically(*options.out_dir / "summary.json", summaryJson(o, sc.name));
   }
   return o;

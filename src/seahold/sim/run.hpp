@@ -4,6 +4,7 @@
 //   timeseries.csv  one row per control period, units in the header
 //   features.csv    per period and target point: pixel position now and at the start
 //   summary.json    outcome and figures of merit (outcome.hpp)
+//   run.mcap        with RunOptions::mcap: the same periods for Foxglove (mcap_log.hpp)
 // Each file is written under "<name>.partial" and renamed when complete; timeseries.csv is
 // flushed every simulated second, so a killed run keeps its rows in timeseries.csv.partial.
 //
@@ -44,6 +45,7 @@ struct RunOptions {
   std::function<void(double t, double duration)> progress;  ///< called about once a simulated second
   Trajectory* trajectory_out = nullptr;          ///< receives the per-period pose history (else none is kept)
   std::function<void(const PeriodRecord&)> on_period;  ///< called once per control period
+  bool mcap = false;  ///< also write run.mcap into out_dir (mcap_log.hpp)
 };
 
 /// Runs the scenario to its duration or to its first stop event. Throws io::IoError when the run
