@@ -231,3 +231,25 @@ TEST(Scenario, MalformedFaultsAreRefusedWithTheirKey) {
 
 }  // namespace
 }  // namespace seahold::io
+
+namespace seahold::io {
+namespace {
+
+TEST(Scenario, SitlChannelsAreAFreeMapOfThrusterNamesToChannels) {
+  EXPECT_TRUE(loadScenario({}).sitl_channels.empty());
+  const fs::path p = writeTemp("sitl.yaml", "sitl:\n  channels: {port: 3, starboard: 4, gamma: 1, alpha: 2}\n");
+  const Scenario sc = loadScenario({.file = p});
+  ASSERT_EQ(sc.sitl_channels.size(), 4u);
+  EXPECT_EQ(sc.sitl_channels[0], (std::pair<std::string, int>{"port", 3}));
+  EXPECT_EQ(sc.sitl_channels[3], (std::pair<std::string, int>{"alpha", 2}));
+  // --set replaces the whole map.
+  EXPECT_EQ(loadScenario({.sets = {"sitl.channels={bow: 7}"}}).sitl_channels,
+            (std::vector<std::pair<std::string, int>>{{"bow", 7}}));
+  EXPECT_EQ(refusal("sitl:\n  channels: {port: 1.5}\n").key(), "sitl.channels.port");
+  EXPECT_EQ(refusal("sitl:\n  channels: {port: 40}\n").key(), "sitl.channels.port");
+  EXPECT_EQ(refusal("sitl:\n  channels: {port: [1, 2]}\n").key(), "sitl.channels.port");
+  EXPECT_EQ(refusal("sitl:\n  channels: [1, 2]\n").key(), "sitl.channels");
+}
+
+}  // namespace
+}  // namespace seahold::io

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstring>
 
 #include "seahold/core/error.hpp"
 
@@ -17,27 +16,26 @@ enum Op : std::uint8_t {
   kMessageIndex = 0x07, kChunkIndex = 0x08, kStatistics = 0x0B, kSummaryOffset = 0x0E, kDataEnd = 0x0F,
 };
 
-/// Little-endian serialisation of record fields.
+/// Little-endian serialisation of record fields (a std::string as the byte buffer).
 struct Bytes {
-  std::vector<std::uint8_t> b;
-  template <class T> void le(T v, int n) {
-    for (int i = 0; i < n; ++i) b.push_back(static_cast<std::uint8_t>((static_cast<std::uint64_t>(v) >> (8 * i)) & 0xff));
+  std::string b;
+  void le(std::uint64_t v, int n) {
+    for (int i = 0; i < n; ++i) b.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
   }
-  void u8(std::uint8_t v) { b.push_back(v); }
+  void u8(std::uint8_t v) { b.push_back(static_cast<char>(v)); }
   void u16(std::uint16_t v) { le(v, 2); }
   void u32(std::uint32_t v) { le(v, 4); }
   void u64(std::uint64_t v) { le(v, 8); }
-  void raw(std::string_view s) {
-    const std::size_t n = b.size();
-    b.resize(n + s.size());
-    if (!s.empty()) std::memcpy(b.data() + n, s.data(), s.size());
-  }
-  void raw(std::span<const std::uint8_t> s) { b.insert(b.end(), s.begin(), s.end()); }
+  void raw(std::string_view s) { b.append(s); }
   void str(std::string_view s) { u32(static_cast<std::uint32_t>(s.size())); raw(s); }
 };
 
+std::span<const std::uint8_t> bytesOf(std::string_view s) {
+  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
+}
+
 /// opcode | length | content
-std::vector<std::uint8_t> record(std::uint8_t op, const Bytes& content) {
+std::string record(std::uint8_t op, const Bytes& content) {
   Bytes r;
   r.u8(op);
   r.u64(content.b.size());
@@ -58,7 +56,7 @@ const std::array<std::uint32_t, 256>& crcTable() {
   return table;
 }
 
-std::vector<std::uint8_t> schemaRecord(std::uint16_t id, const std::string& name, const std::string& enc, const std::string& data) {
+std::string schemaRecord(std::uint16_t id, const std::string& name, const std::string& enc, const std::string& data) {
   Bytes c;
   c.u16(id);
   c.str(name);
@@ -67,7 +65,7 @@ std::vector<std::uint8_t> schemaRecord(std::uint16_t id, const std::string& name
   return record(kSchema, c);
 }
 
-std::vector<std::uint8_t> channelRecord(std::uint16_t id, std::uint16_t schema, const std::string& topic, const std::string& enc) {
+std::string channelRecord(std::uint16_t id, std::uint16_t schema, const std::string& topic, const std::string& enc) {
   Bytes c;
   c.u16(id);
   c.u16(schema);
@@ -88,16 +86,16 @@ std::uint32_t crc32(std::span<const std::uint8_t> bytes, std::uint32_t crc) {
 
 McapWriter::McapWriter(const std::filesystem::path& path, McapWriterOptions options)
     : file_(path), options_(std::move(options)) {
-  emit(std::vector<std::uint8_t>(kMagic.begin(), kMagic.end()));
+  emit(std::string_view(reinterpret_cast<const char*>(kMagic.data()), kMagic.size()));
   Bytes h;
   h.str(options_.profile);
   h.str(options_.library);
   emit(record(kHeader, h));
 }
 
-void McapWriter::emit(const std::vector<std::uint8_t>& r) {
-  file_.write(std::string_view(reinterpret_cast<const char*>(r.data()), r.size()));
-  data_crc_ = crc32(r, data_crc_);
+void McapWriter::emit(std::string_view r) {
+  file_.write(r);
+  data_crc_ = crc32(bytesOf(r), data_crc_);
   offset_ += r.size();
 }
 
@@ -129,8 +127,7 @@ void McapWriter::message(std::uint16_t channel_id, std::uint64_t t_ns, std::stri
   c.u64(t_ns);  // log_time
   c.u64(t_ns);  // publish_time
   c.raw(data);
-  const auto r = record(kMessage, c);
-  chunk_.insert(chunk_.end(), r.begin(), r.end());
+  chunk_ += record(kMessage, c);
   if (message_count_ == 0) start_time_ = end_time_ = t_ns;
   start_time_ = std::min(start_time_, t_ns);
   end_time_ = std::max(end_time_, t_ns);
@@ -145,7 +142,7 @@ void McapWriter::flushChunk() {
   c.u64(chunk_start_);
   c.u64(chunk_end_);
   c.u64(chunk_.size());      // uncompressed_size
-  c.u32(crc32(chunk_));      // uncompressed_crc
+  c.u32(crc32(bytesOf(chunk_)));  // uncompressed_crc
   c.str("");                 // compression: none
   c.u64(chunk_.size());
   c.raw(chunk_);
@@ -177,15 +174,15 @@ void McapWriter::close() {
   // Summary: groups of records, each listed by a Summary Offset.
   const std::uint64_t summary_start = offset_;
   std::uint32_t summary_crc = 0;
-  std::vector<std::uint8_t> summary;
+  std::string summary;
   std::vector<std::array<std::uint64_t, 3>> groups;  // opcode, start, length
-  auto group = [&](std::uint8_t op, const std::vector<std::vector<std::uint8_t>>& records) {
+  auto group = [&](std::uint8_t op, const std::vector<std::string>& records) {
     if (records.empty()) return;
     const std::uint64_t start = summary_start + summary.size();
-    for (const auto& r : records) summary.insert(summary.end(), r.begin(), r.end());
+    for (const auto& r : records) summary += r;
     groups.push_back({op, start, summary_start + summary.size() - start});
   };
-  std::vector<std::vector<std::uint8_t>> rs;
+  std::vector<std::string> rs;
   for (const auto& s : schemas_) rs.push_back(schemaRecord(s.id, s.name, s.encoding, s.data));
   group(kSchema, rs);
   rs.clear();
@@ -225,8 +222,7 @@ void McapWriter::close() {
     so.u8(static_cast<std::uint8_t>(op));
     so.u64(start);
     so.u64(length);
-    const auto r = record(kSummaryOffset, so);
-    summary.insert(summary.end(), r.begin(), r.end());
+    summary += record(kSummaryOffset, so);
   }
   // Footer: the CRC covers the summary and the footer up to summary_offset_start.
   Bytes footer;
@@ -234,11 +230,11 @@ void McapWriter::close() {
   footer.u64(8 + 8 + 4);
   footer.u64(summary_start);
   footer.u64(summary_offset_start);
-  summary_crc = crc32(summary);
-  summary_crc = crc32(footer.b, summary_crc);
+  summary_crc = crc32(bytesOf(summary));
+  summary_crc = crc32(bytesOf(footer.b), summary_crc);
   footer.u32(summary_crc);
-  summary.insert(summary.end(), footer.b.begin(), footer.b.end());
-  summary.insert(summary.end(), kMagic.begin(), kMagic.end());
+  summary += footer.b;
+  summary.append(reinterpret_cast<const char*>(kMagic.data()), kMagic.size());
   emit(summary);
   file_.commit();
   closed_ = true;

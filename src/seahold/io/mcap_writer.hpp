@@ -61,7 +61,7 @@ class McapWriter {
     std::map<std::uint16_t, std::uint64_t> index_offsets;
   };
 
-  void emit(const std::vector<std::uint8_t>& record);
+  void emit(std::string_view record);
   void flushChunk();
 
   AtomicFile file_;
@@ -70,7 +70,7 @@ class McapWriter {
   std::uint32_t data_crc_ = 0;    ///< CRC-32 of the data section so far
   std::vector<SchemaRecord> schemas_;
   std::vector<ChannelRecord> channels_;
-  std::vector<std::uint8_t> chunk_;  ///< records of the open chunk
+  std::string chunk_;  ///< records of the open chunk
   std::uint64_t chunk_start_ = 0, chunk_end_ = 0;
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
   std::vector<ChunkIndex> chunks_;

@@ -81,7 +81,7 @@ std::vector<std::string> thrusterNames() { return {"port", "starboard", "gamma",
 SitlStats runSitl(const io::Scenario& sc, const SitlOptions& opt) {
   const auto model = io::loadVehicleFile(sc.vehicle_file);
   const std::vector<std::string> names = thrusterNames();
-  const ChannelMap channels(names, sc.sitl_channels, "sitl.channels");
+  const ChannelMap channels(names, sc.sitl_channels, "scenario " + sc.name);
 
   UdpSocket socket(opt.listen);
   if (opt.on_listening) opt.on_listening(socket.port());
