@@ -17,5 +17,6 @@ void registerStudyCommand(CLI::App& app);
 void registerReproduceCommand(CLI::App& app);
 void registerRenderCommand(CLI::App& app);
 void registerTrackCommand(CLI::App& app);
+void registerSitlCommand(CLI::App& app);
 
 }  // namespace seahold::app

@@ -22,9 +22,10 @@ struct LayeredYaml {
 };
 
 /// Checks overlay's keys and shapes against schema (maps must be maps, sequences sequences,
-/// scalars scalars; a null schema value accepts a scalar). Throws InputError naming source.
-/// A top-level key of freeFormKeys() (`current`: a list or a map) is checked only for being a
-/// list or a map: its own reader checks the rest.
+/// scalars scalars; a null schema value accepts a scalar; an empty map accepts a map of any keys to
+/// scalars, e.g. sitl.channels). Throws InputError naming source. A top-level key for which
+/// isFreeFormKey() holds (`current`: a list or a map) is checked only for being a list or a map:
+/// its own reader checks the rest.
 void checkAgainstSchema(const YAML::Node& overlay, const YAML::Node& schema, const std::string& source,
                         const std::string& prefix = "");
 
