@@ -2,7 +2,8 @@
 # Extracts the real image sequences the tracking tests use from Debian packages, without
 # installing the packages or their dependencies:
 #   visp-images-data: ViSP-images/mire-2/image.0001.pgm .. image.0060.pgm (a planar target, 384 x 288)
-#   opencv-doc:       examples/data/vtest.avi (a static camera)
+#   opencv-doc:       examples/data/vtest.avi (a static camera); graf1.png, graf3.png and H1to3p.xml
+#                     (a wide-baseline pair of a planar graffiti and its ground-truth homography)
 # Usage: scripts/fetch_test_data.sh [CACHE_DIR]   (default: build/testdata)
 # Idempotent: files already extracted are not fetched again.
 set -euo pipefail
@@ -52,14 +53,22 @@ if ! have_mire; then
   echo "fetch_test_data: ${n_mire} frames of mire-2 in ${mire_dir}"
 fi
 
-if [[ ! -f "${vtest}" ]]; then
+ocv_files=(vtest.avi graf1.png graf3.png H1to3p.xml)
+missing=()
+for f in "${ocv_files[@]}"; do
+  [[ -f "${cache_dir}/${f}" ]] || missing+=("${f}")
+done
+if [[ ${#missing[@]} -gt 0 ]]; then
   deb="$(fetch_deb opencv-doc)"
   mkdir -p "${work}/ocv"
-  member="./usr/share/doc/opencv-doc/examples/data/vtest.avi"
-  dpkg-deb --fsys-tarfile "${deb}" | tar -x -C "${work}/ocv" "${member}"
-  src="${work}/ocv/${member#./}"
-  mv "${src}" "${vtest}.tmp" && mv "${vtest}.tmp" "${vtest}"
-  echo "fetch_test_data: ${vtest}"
+  members=()
+  for f in "${missing[@]}"; do members+=("./usr/share/doc/opencv-doc/examples/data/${f}"); done
+  dpkg-deb --fsys-tarfile "${deb}" | tar -x -C "${work}/ocv" "${members[@]}"
+  for m in "${members[@]}"; do
+    dst="${cache_dir}/$(basename "${m}")"
+    mv "${work}/ocv/${m#./}" "${dst}.tmp" && mv "${dst}.tmp" "${dst}"
+    echo "fetch_test_data: ${dst}"
+  done
 fi
 
 echo "fetch_test_data: test data ready in ${cache_dir}"

@@ -6,3 +6,4 @@ seahold_test(test_geometry_fundamental SOURCES fundamental_test.cpp DEPS seahold
 seahold_test(test_geometry_hartley SOURCES hartley_test.cpp DEPS seahold::geometry)
 seahold_test(test_geometry_null_vector SOURCES null_vector_test.cpp DEPS seahold::geometry)
 seahold_test(test_geometry_planar_motion_estimator SOURCES planar_motion_estimator_test.cpp DEPS seahold::geometry ${OpenCV_LIBS})
+seahold_test(test_geometry_homography_quality SOURCES homography_quality_test.cpp DEPS seahold::geometry)

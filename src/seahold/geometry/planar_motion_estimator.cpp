@@ -66,12 +66,14 @@ core::Result<HomographyEstimate> PlanarMotionEstimator::fitHomography(const std:
     out.H = fit->H;
     out.num_inliers = fit->num_inliers;
     out.rms_transfer_error = fit->rms_inlier_error;
+    out.inlier = std::move(fit->inlier);
   } else {
     auto fit = fitHomographyDlt(m_d, m_c);
     if (!fit) return fit.error();
     out.H = fit->H;
     out.num_inliers = static_cast<int>(m_d.size());
     out.rms_transfer_error = fit->rms_transfer_error;
+    out.inlier.assign(m_d.size(), 1);
   }
   out.spread = spreadOf(m_d);
   return out;
@@ -120,14 +122,21 @@ core::Result<PlanarMotionEstimate> PlanarMotionEstimator::estimate(const std::ve
                                                                   const std::optional<Vec2>& m_ctrl, Rng& rng) {
   auto fit = fitHomography(m_d, m_c, rng);
   if (!fit) return fit.error();
+  return fromFit(*fit, m_d, m_star_ctrl, m_ctrl);
+}
+
+core::Result<PlanarMotionEstimate> PlanarMotionEstimator::fromFit(const HomographyEstimate& fit,
+                                                                 const std::vector<Vec2>& m_d,
+                                                                 const Vec2& m_star_ctrl,
+                                                                 const std::optional<Vec2>& m_ctrl) {
   if (!options_.decompose) {
     PlanarMotionEstimate out;
-    out.H = fit->H;
-    out.num_inliers = fit->num_inliers;
-    out.det_H = fit->H.determinant();
+    out.H = fit.H;
+    out.num_inliers = fit.num_inliers;
+    out.det_H = fit.H.determinant();
     return out;
   }
-  return decompose(*fit, m_d, m_star_ctrl, m_ctrl);
+  return decompose(fit, m_d, m_star_ctrl, m_ctrl);
 }
 
 }  // namespace seahold::geometry

@@ -10,6 +10,7 @@
 // made of noise and may put a point behind a camera, but the data then cannot tell the normal
 // at all, so the measurement is Tsai's case 3 (the rotation nearest H, t = 0, the prior normal
 // kept), as for an exact rotation.
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct HomographyEstimate {
   int num_inliers = 0;
   double rms_transfer_error = 0.0;  ///< of the points fitted (the inliers), normalised units
   double spread = 0.0;              ///< RMS distance of the points m_d from their centroid
+  std::vector<std::uint8_t> inlier; ///< 1 for a point the fit kept, per correspondence
 };
 
 struct PlanarMotionEstimate {
@@ -64,6 +66,10 @@ class PlanarMotionEstimator {
   /// The first stage alone: the homography of m_d -> m_c (DLT, or RANSAC when robust).
   core::Result<HomographyEstimate> fitHomography(const std::vector<Vec2>& m_d, const std::vector<Vec2>& m_c,
                                                  Rng& rng) const;
+  /// estimate() from an already fitted (and gated) homography: its decomposition, or only H and
+  /// det H when options.decompose is false.
+  core::Result<PlanarMotionEstimate> fromFit(const HomographyEstimate& fit, const std::vector<Vec2>& m_d,
+                                             const Vec2& m_star_ctrl, const std::optional<Vec2>& m_ctrl);
   /// The second stage: the decomposition of a fitted homography (options.decompose is ignored).
   /// Updates the prior normal when the normal is observable.
   core::Result<PlanarMotionEstimate> decompose(const HomographyEstimate& fit, const std::vector<Vec2>& m_d,
