@@ -1,19 +1,29 @@
 // seahold track INPUT --out DIR [--features N] [--window W] [--levels L] [--x84 on|off]
-//                              [--camera FILE] [--photometric]
+//                              [--camera FILE] [--photometric] [--relocalise on|off]
+//                              [--relocalise-method sift|orb]
 // Runs the chapter 5 tracker and the homography estimation on real footage: a video file or a
 // folder of images (any format OpenCV reads). Writes, each atomically (temporary name, then
 // rename):
 //   tracks.csv   frame,id,u,v,status,reason            one row per frame and feature
 //   motion.csv   frame,n_tracked,h11..h33 (pixel homography first -> this frame, h33 = 1),
 //                roll_deg,pitch_deg,yaw_deg (cRd), t_over_d_x..z (ctd/d), n_x..n_z (n_d),
-//                z_over_zstar (at the centroid of the tracked features); empty fields when
-//                fewer than 4 features remain or the estimate fails
+//                z_over_zstar (at the centroid of the tracked features), status, reason:
+//                status is `tracked`, `relocalised` (tracking was lost and the homography
+//                comes from descriptor matching against frame 0, tracking/relocaliser.hpp;
+//                its motion fields are empty) or `no_estimate`, with the reason
+//                (geometry/homography_quality.hpp: too_few_features, fit_failed,
+//                too_few_inliers, too_little_spread, ill_conditioned, inconsistent_motion,
+//                frame_unusable) and empty homography fields: never a homography from a
+//                degenerate or ill-conditioned set. A frame of another size is not tracked
+//                (frame_unusable) and the sequence goes on; a video or folder that ends early
+//                (truncated, unreadable frame) keeps the frames read and exits with status 2.
 //   overlay.mp4  the frames with tracked features (green), their desired positions (blue) and
 //                lost features (red)
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,8 +44,10 @@
 #include "seahold/core/error.hpp"
 #include "seahold/core/random.hpp"
 #include "seahold/core/rotation.hpp"
+#include "seahold/geometry/homography_quality.hpp"
 #include "seahold/geometry/planar_motion_estimator.hpp"
 #include "seahold/io/atomic_file.hpp"
+#include "seahold/tracking/relocaliser.hpp"
 #include "seahold/tracking/tracker.hpp"
 
 namespace seahold::app {
@@ -54,6 +66,8 @@ struct TrackArgs {
   std::string camera_file;
   bool photometric = false;
   double max_mpixel = 64.0;  ///< larger frames are refused from their headers
+  std::string relocalise = "on";
+  std::string relocalise_method = "sift";
 };
 
 /// Frames of a video file or of a folder of images, converted to 8-bit grey.
@@ -180,41 +194,76 @@ camera::Intrinsics loadCamera(const std::string& file) {
   return io::loadCameraFile(file);
 }
 
+/// One row of motion.csv after the frame and n_tracked columns, and what it says.
+struct MotionRow {
+  std::string fields;  ///< h11..z_over_zstar (empty fields without an estimate)
+  geometry::NoEstimateReason reason = geometry::NoEstimateReason::None;
+  std::string message;              ///< why there is no estimate
+  std::optional<Mat3> H_px;         ///< the pixel homography written, h33 = 1
+};
+
+constexpr int kMotionFields = 9 + 3 + 3 + 3 + 1;
+
+MotionRow noEstimate(geometry::NoEstimateReason reason, std::string message) {
+  return {std::string(kMotionFields - 1, ','), reason, std::move(message), std::nullopt};
+}
+
 std::string fixed(double v) { return fmt::format("{:.6g}", v); }
 
-/// One row of motion.csv after the frame and n_tracked columns (empty fields if no estimate).
-std::string motionFields(const tracking::Tracker& tracker, const camera::Intrinsics& K, Rng& rng,
-                         geometry::PlanarMotionEstimator& estimator) {
-  constexpr int kFields = 9 + 3 + 3 + 3 + 1;
-  const std::string empty = std::string(kFields - 1, ',');
-  std::vector<Vec2> m_d, m_c;
-  for (const auto& f : tracker.features()) {
-    if (!f.tracked()) continue;
-    m_d.push_back(camera::normalisedFromPixel(K, f.first_px));
-    m_c.push_back(camera::normalisedFromPixel(K, f.position_px));
-  }
-  if (m_d.size() < 4) return empty;
-  const auto fit = estimator.fitHomography(m_d, m_c, rng);  // RANSAC (R3.6)
-  if (!fit) return empty;
-  const Mat3& H = fit->H;
-  Mat3 Hp = K.A() * H * K.Ainv();
-  if (std::abs(Hp(2, 2)) < 1e-12) return empty;
-  Hp /= Hp(2, 2);
+/// The fields of a pixel homography H (h33 = 1) and of its decomposition `est` (empty if none).
+std::string motionFields(const Mat3& Hp, const geometry::PlanarMotionEstimate* est) {
   std::string row;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) row += (row.empty() ? "" : ",") + fixed(Hp(r, c));
-  // The depth ratio at the centroid of the tracked features, transferred by H.
-  Vec2 centroid_d = Vec2::Zero();
-  for (const Vec2& m : m_d) centroid_d += m;
-  centroid_d /= static_cast<double>(m_d.size());
-  const auto est = estimator.decompose(*fit, m_d, centroid_d, std::nullopt);
-  if (!est) return row + std::string(kFields - 9, ',');
+  if (!est) return row + std::string(kMotionFields - 9, ',');
   const geometry::PlanarMotion& motion = est->motion;
   const Vec3 rpy_deg = rpyFromRotation(motion.cRd) * (180.0 / M_PI);
   for (int i = 0; i < 3; ++i) row += "," + fixed(rpy_deg(i));
   for (int i = 0; i < 3; ++i) row += "," + fixed(motion.ctd_over_d(i));
   for (int i = 0; i < 3; ++i) row += "," + fixed(motion.n_d(i));
   row += "," + fixed(est->Z_ratio);
+  return row;
+}
+
+/// Pixel homography A H A^-1 with h33 = 1, or nullopt when h33 vanishes or H is not finite.
+std::optional<Mat3> pixelHomography(const camera::Intrinsics& K, const Mat3& H) {
+  Mat3 Hp = K.A() * H * K.Ainv();
+  if (!Hp.allFinite() || std::abs(Hp(2, 2)) < 1e-12) return std::nullopt;
+  return Mat3(Hp / Hp(2, 2));
+}
+
+/// The homography of the tracked features, gated (geometry/homography_quality.hpp): RANSAC
+/// (R3.6), the quality tests on its inliers in pixels, then the decomposition at the centroid
+/// of the tracked features. H_prev: the last homography written, `since` frames ago.
+MotionRow estimateMotion(const tracking::Tracker& tracker, const camera::Intrinsics& K, Rng& rng,
+                         geometry::PlanarMotionEstimator& estimator, const geometry::HomographyQualityOptions& gate,
+                         const std::optional<Mat3>& H_prev, int since) {
+  using geometry::NoEstimateReason;
+  std::vector<Vec2> m_d, m_c, p_d, p_c;
+  for (const auto& f : tracker.features()) {
+    if (!f.tracked()) continue;
+    m_d.push_back(camera::normalisedFromPixel(K, f.first_px));
+    m_c.push_back(camera::normalisedFromPixel(K, f.position_px));
+    p_d.push_back(f.first_px);
+    p_c.push_back(f.position_px);
+  }
+  if (m_d.size() < 4) return noEstimate(NoEstimateReason::TooFewFeatures, fmt::format("{} features tracked, fewer than 4", m_d.size()));
+  const auto fit = estimator.fitHomography(m_d, m_c, rng);
+  if (!fit) return noEstimate(NoEstimateReason::FitFailed, std::string(fit.message()));
+  const auto Hp = pixelHomography(K, fit->H);
+  if (!Hp) return noEstimate(NoEstimateReason::FitFailed, "the pixel homography has h33 = 0");
+  std::vector<Vec2> in_d, in_c;
+  for (std::size_t i = 0; i < p_d.size(); ++i)
+    if (fit->inlier[i]) in_d.push_back(p_d[i]), in_c.push_back(p_c[i]);
+  const cv::Size size = tracker.imageSize();
+  const auto q = geometry::checkHomography(*Hp, in_d, in_c, size.width, size.height, gate, H_prev, since);
+  if (!q.ok()) return noEstimate(q.reason, q.message);
+  // The depth ratio at the centroid of the tracked features, transferred by H.
+  Vec2 centroid_d = Vec2::Zero();
+  for (const Vec2& m : m_d) centroid_d += m;
+  centroid_d /= static_cast<double>(m_d.size());
+  const auto est = estimator.decompose(*fit, m_d, centroid_d, std::nullopt);
+  MotionRow row{motionFields(*Hp, est ? &*est : nullptr), NoEstimateReason::None, "", Hp};
   return row;
 }
 
@@ -238,6 +287,9 @@ void drawOverlay(const cv::Mat& grey, const tracking::Tracker& tracker, int fram
 
 void trackCommand(const TrackArgs& a) {
   if (a.x84 != "on" && a.x84 != "off") throw InputError("command line", "--x84", a.x84, "on or off");
+  if (a.relocalise != "on" && a.relocalise != "off") throw InputError("command line", "--relocalise", a.relocalise, "on or off");
+  if (!tracking::descriptorMethodFromString(a.relocalise_method))
+    throw InputError("command line", "--relocalise-method", a.relocalise_method, "sift or orb");
   const tracking::TrackerOptions options{.max_features = a.features,
                                          .window = a.window,
                                          .levels = a.levels,
@@ -272,7 +324,7 @@ void trackCommand(const TrackArgs& a) {
   tracks.write("frame,id,u,v,status,reason\n");
   motion.write(
       "frame,n_tracked,h11,h12,h13,h21,h22,h23,h31,h32,h33,roll_deg,pitch_deg,yaw_deg,t_over_d_x,t_over_d_y,"
-      "t_over_d_z,n_x,n_y,n_z,z_over_zstar\n");
+      "t_over_d_z,n_x,n_y,n_z,z_over_zstar,status,reason\n");
   const fs::path video_tmp = out / "overlay.partial.mp4";  // created afresh: never a planted link
   ::close(io::createExclusive(video_tmp));
   cv::VideoWriter video(video_tmp.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), source.fps(), first->size(), true);
@@ -283,9 +335,32 @@ void trackCommand(const TrackArgs& a) {
 
   Rng rng = Rng::stream(0, "track-homography");
   geometry::PlanarMotionEstimator estimator({.robust = true, .n_star = Vec3::UnitZ()});
+  // The gate's motion test: KLT converges from about half a window per pyramid level (R4.5).
+  const geometry::HomographyQualityOptions gate{.basin_px = 0.5 * a.window * std::pow(2.0, a.levels - 1)};
+  std::optional<tracking::Relocaliser> relocaliser;
+  if (a.relocalise == "on") {
+    relocaliser.emplace(tracking::RelocaliserOptions{.method = *tracking::descriptorMethodFromString(a.relocalise_method)});
+    relocaliser->setReference(*first);
+  }
   cv::Mat bgr;
   std::string end;
-  int frame = 0;
+  bool input_ended_early = false;
+  int frame = 0, last_estimate = 0, no_estimates = 0, relocalisations = 0;
+  std::optional<Mat3> H_last = Mat3::Identity();  // frame 0 is the reference
+  std::map<std::string, int> reasons;
+  auto writeMotion = [&](const MotionRow& row, const char* status) {
+    motion.write(fmt::format("{},{},{},{},{}\n", frame, tracker.summary().n_tracked, row.fields,
+                             row.reason == geometry::NoEstimateReason::None ? status : "no_estimate",
+                             geometry::toString(row.reason)));
+    if (row.H_px) {
+      H_last = row.H_px;
+      last_estimate = frame;
+    } else {
+      ++no_estimates;
+      ++reasons[std::string(geometry::toString(row.reason))];
+      spdlog::debug("seahold track: frame {}: no estimate: {}", frame, row.message);
+    }
+  };
   auto record = [&](const cv::Mat& grey) {
     std::string rows;
     for (const auto& f : tracker.features()) {
@@ -293,7 +368,20 @@ void trackCommand(const TrackArgs& a) {
                           tracking::toString(f.status), tracking::toString(f.reason));
     }
     tracks.write(rows);
-    motion.write(fmt::format("{},{},{}\n", frame, tracker.summary().n_tracked, motionFields(tracker, K, rng, estimator)));
+    MotionRow row = estimateMotion(tracker, K, rng, estimator, gate, H_last, frame - last_estimate);
+    const char* status = "tracked";
+    if (!row.H_px && relocaliser && tracker.summary().n_tracked < 4) {
+      // Tracking is lost: the reference's descriptors against this frame's, with no prior.
+      const auto loc = relocaliser->locate(grey);
+      if (loc) {
+        row = MotionRow{motionFields(loc->H_cur_ref, nullptr), geometry::NoEstimateReason::None, "", loc->H_cur_ref};
+        status = "relocalised";
+        ++relocalisations;
+      } else {
+        row.message += "; relocalisation: " + std::string(loc.message());
+      }
+    }
+    writeMotion(row, status);
     if (video.isOpened()) {
       drawOverlay(grey, tracker, frame, bgr);
       video.write(bgr);
@@ -308,17 +396,21 @@ void trackCommand(const TrackArgs& a) {
     auto next = source.next();
     if (!next) {
       end = source.end();
-      break;
-    }
-    if (next->size() != tracker.imageSize()) {
-      end = fmt::format("{} is {}x{}, the first frame was {}x{}: the sequence stops there", source.frameName(frame + 1),
-                        next->cols, next->rows, tracker.imageSize().width, tracker.imageSize().height);
+      input_ended_early = !end.empty();
       break;
     }
     ++frame;
+    if (next->size() != tracker.imageSize()) {
+      // Not tracked: the frame is recorded as refused and the sequence goes on.
+      writeMotion(noEstimate(geometry::NoEstimateReason::FrameUnusable,
+                             fmt::format("{} is {}x{}, the first frame was {}x{}", source.frameName(frame), next->cols,
+                                         next->rows, tracker.imageSize().width, tracker.imageSize().height)),
+                  "");
+      continue;
+    }
     tracker.track(*next);
     record(*next);
-    if (tracker.summary().n_tracked == 0) {
+    if (tracker.summary().n_tracked == 0 && !relocaliser) {
       end = fmt::format("every feature was lost by frame {}", frame);
       break;
     }
@@ -337,6 +429,15 @@ void trackCommand(const TrackArgs& a) {
   spdlog::info("seahold track: {} frames; {} of {} features tracked to the end; lost: left_image {}, diverged {}, "
                "low_texture {}, x84_outlier {}",
                frame + 1, lost[0], tracker.features().size(), lost[1], lost[2], lost[3], lost[4]);
+  std::string why;
+  for (const auto& [reason, n] : reasons) why += fmt::format("{}{} {}", why.empty() ? "" : ", ", reason, n);
+  spdlog::info("seahold track: {} frames without an estimate{}{}; {} relocalised", no_estimates, why.empty() ? "" : ": ",
+               why, relocalisations);
+  // A sequence cut short (a truncated video, an unreadable frame) is bad input: the frames read
+  // are recorded, and the command says what was wrong.
+  if (input_ended_early)
+    throw InputError(a.input, "INPUT", end, fmt::format("a complete sequence (the {} frames read are in {})", frame + 1,
+                                                        out.string()));
 }
 
 }  // namespace
@@ -352,6 +453,11 @@ void registerTrackCommand(CLI::App& app) {
   cmd->add_option("--x84", args->x84, "affine consistency monitor with X84: on|off (R4.3)")->capture_default_str();
   cmd->add_option("--camera", args->camera_file, "camera YAML: alpha_x, alpha_y, skew, x0, y0, width, height (default table 5.1)");
   cmd->add_flag("--photometric", args->photometric, "photometric normalisation per window (R4.6)");
+  cmd->add_option("--relocalise", args->relocalise,
+                  "when tracking is lost, match SIFT/ORB descriptors against the first frame: on|off")
+      ->capture_default_str();
+  cmd->add_option("--relocalise-method", args->relocalise_method, "descriptors of the relocalisation: sift|orb")
+      ->capture_default_str();
   cmd->add_option("--max-mpixel", args->max_mpixel, "refuse frames larger than this, Mpixel (read from the headers)")
       ->capture_default_str();
   cmd->callback([args] {

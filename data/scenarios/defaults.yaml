@@ -30,6 +30,13 @@ tracker:                     # the feature tracker (sensor: images)
   levels: 1
   x84: true
   photometric: false
+  relocalise: true           # tracking lost (< 4 features): SIFT/ORB matching of the frame against the desired image, RANSAC
+  relocalise_method: sift    # sift | orb (tracking/relocaliser.hpp)
+  # The homography quality gate (geometry/homography_quality.hpp): a refused homography is a
+  # no_estimate period, its command held as for a dropped frame.
+  min_inliers: 6             # [4, 1000]: fewer RANSAC inliers is too_few_inliers
+  min_hull_fraction: 0.005   # (0, 1): the inliers' convex hull / image area, below it too_little_spread
+  max_condition: 1.0e5       # (1, 1e12]: condition number of the normalised DLT system, above it ill_conditioned
 video: false                 # write camera.mp4 with tracked, desired and lost features (sensor: images)
 image:
   bounded: false             # false: infinite image plane (the thesis's ch. 6 simulations)

@@ -165,6 +165,16 @@ Scenario loadScenario(const ScenarioRequest& request) {
   tk.levels = static_cast<int>(r.integer("tracker.levels", 1, 6));
   tk.x84 = r.boolean("tracker.x84");
   tk.photometric = r.boolean("tracker.photometric");
+  tk.relocalise = r.boolean("tracker.relocalise");
+  tk.relocalise_method = r.text("tracker.relocalise_method");
+  if (tk.relocalise_method != "sift" && tk.relocalise_method != "orb")
+    r.fail("tracker.relocalise_method", tk.relocalise_method, "sift or orb");
+  tk.min_inliers = static_cast<int>(r.integer("tracker.min_inliers", 4, 1000));
+  tk.min_hull_fraction = r.inRange("tracker.min_hull_fraction", 0.0, 1.0, true);
+  if (tk.min_hull_fraction >= 1.0) r.fail("tracker.min_hull_fraction", std::to_string(tk.min_hull_fraction), "a fraction in (0, 1)");
+  tk.max_condition = r.number("tracker.max_condition");
+  if (!(tk.max_condition > 1.0 && tk.max_condition <= 1e12))
+    r.fail("tracker.max_condition", std::to_string(tk.max_condition), "a condition number in (1, 1e12]");
   sc.video = r.boolean("video");
   sc.image_bounded = r.boolean("image.bounded");
   sc.image_margin_px = r.nonNegative("image.margin_px");

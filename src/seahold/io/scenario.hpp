@@ -80,6 +80,11 @@ struct TrackerConfig {
   int levels = 1;
   bool x84 = true;
   bool photometric = false;
+  bool relocalise = true;               ///< descriptor relocalisation when tracking is lost
+  std::string relocalise_method = "sift";  ///< sift | orb
+  int min_inliers = 6;                  ///< the homography quality gate (geometry/homography_quality.hpp)
+  double min_hull_fraction = 0.005;
+  double max_condition = 1e5;
 };
 
 inline constexpr double kMinIntegrationStep = 1e-5;  ///< s

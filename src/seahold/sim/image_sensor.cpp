@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "seahold/core/error.hpp"
+
 namespace seahold::sim {
 
 namespace {
@@ -28,7 +30,14 @@ scene::SeabedTexture seabedTexture(const ImageSensorOptions& o) {
 }  // namespace
 
 ImageSensor::ImageSensor(const ImageSensorOptions& options)
-    : options_(options), renderer_(options.render, seabedTexture(options)), tracker_(options.tracker) {}
+    : options_(options), renderer_(options.render, seabedTexture(options)), tracker_(options.tracker) {
+  if (options.relocaliser) relocaliser_ = std::make_unique<tracking::Relocaliser>(*options.relocaliser);
+}
+
+core::Result<tracking::Relocalisation> ImageSensor::relocalise() {
+  SEAHOLD_CHECK(relocaliser_ && relocaliser_->hasReference(), "ImageSensor::relocalise: no relocaliser or no first frame");
+  return relocaliser_->locate(frame_);
+}
 
 const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rng, const FrameFaults& faults) {
   if (!faults.frozen || frame_.empty()) {
@@ -58,8 +67,12 @@ const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rn
                  cvRound(r * (1 << kShift)), cv::Scalar(kOccluderDn), cv::FILLED, cv::LINE_AA, kShift);
     }
   }
-  if (!tracker_.started()) tracker_.start(frame_);
-  else tracker_.track(frame_);
+  if (!tracker_.started()) {
+    tracker_.start(frame_);
+    if (relocaliser_) relocaliser_->setReference(frame_);
+  } else {
+    tracker_.track(frame_);
+  }
   const auto& features = tracker_.features();
   const camera::Intrinsics& K = options_.render.camera;
   obs_.m.resize(features.size());

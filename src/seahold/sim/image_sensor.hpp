@@ -12,6 +12,8 @@
 #include "seahold/core/random.hpp"
 #include "seahold/scene/renderer.hpp"
 #include "seahold/sim/correspondences.hpp"
+#include "seahold/core/result.hpp"
+#include "seahold/tracking/relocaliser.hpp"
 #include "seahold/tracking/tracker.hpp"
 
 namespace seahold::sim {
@@ -21,6 +23,7 @@ struct ImageSensorOptions {
   tracking::TrackerOptions tracker;
   bool sensor_noise = true;  ///< shot + read noise and 8-bit quantisation (off: noise-free frames)
   double clear_half_width_m = 0.0;  ///< > 0: texture erased where |y_w| < this (a strip along x)
+  std::optional<tracking::RelocaliserOptions> relocaliser;  ///< set: relocalisation is available
 };
 
 /// Faults of one frame (fault_schedule.hpp): applied to the rendered image before tracking.
@@ -44,6 +47,11 @@ class ImageSensor {
   const camera::Intrinsics& intrinsics() const { return options_.render.camera; }
   /// Why the most recently lost feature was lost ("" if none was lost).
   std::string lastLossReason() const;
+  bool canRelocalise() const { return relocaliser_ != nullptr; }
+  /// The homography of the desired (first) image to the current frame from descriptor matching
+  /// (tracking/relocaliser.hpp), or why there is none. Precondition: canRelocalise() and a frame
+  /// was observed.
+  core::Result<tracking::Relocalisation> relocalise();
 
  private:
   ImageSensorOptions options_;
@@ -52,6 +60,7 @@ class ImageSensor {
   double faulty_lamp_ = 1.0;
   double faulty_snow_ = 0.0;
   tracking::Tracker tracker_;
+  std::unique_ptr<tracking::Relocaliser> relocaliser_;  ///< its reference is the first frame
   cv::Mat frame_;
   Correspondences obs_;
 };

@@ -260,6 +260,9 @@ std::string summaryJson(const Outcome& o, const std::string& scenario_name) {
   j["limit_cycle_m"] = o.limit_cycle_m;
   j["drift_mps"] = o.drift_mps;
   j["min_features"] = o.min_features;
+  j["no_estimate_periods"] = o.no_estimate_periods;
+  j["relocalisations"] = o.relocalisations;
+  j["features_reacquired"] = o.features_reacquired;
   j["steps"] = o.steps;
   j["sim_time_s"] = o.sim_time_s;
   j["wall_time_s"] = o.wall_time_s;

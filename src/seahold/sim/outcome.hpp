@@ -73,6 +73,9 @@ struct Outcome {
   double limit_cycle_m = 0.0;
   double drift_mps = 0.0;        ///< largest |slope| of position over the final window
   int min_features = 0;
+  int no_estimate_periods = 0;   ///< periods whose homography the quality gate refused (held command)
+  int relocalisations = 0;       ///< periods whose measurement came from relocalisation
+  int features_reacquired = 0;   ///< features admitted by re-acquisition over the run
   long steps = 0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;

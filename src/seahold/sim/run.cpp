@@ -1,5 +1,6 @@
 #include "seahold/sim/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -7,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "seahold/geometry/homography.hpp"
+#include "seahold/geometry/homography_quality.hpp"
 #include "seahold/geometry/planar_motion_estimator.hpp"
 #include "seahold/io/atomic_file.hpp"
 #include "seahold/io/csv_writer.hpp"
@@ -37,6 +40,94 @@ struct RunFolder {
       : timeseries(dir / "timeseries.csv", timeseriesColumns()),
         features(dir / "features.csv", {"t_s", "id", "u_px", "v_px", "u_star_px", "v_star_px", "visible"}) {}
 };
+
+/// The measurement of a period of tracked images, or why there is none.
+struct ImageEstimate {
+  std::optional<geometry::PlanarMotionEstimate> est;
+  std::optional<Mat3> H_px;  ///< the accepted pixel homography
+  geometry::NoEstimateReason reason = geometry::NoEstimateReason::None;
+  std::string message;
+  bool lost = false;  ///< fewer than 4 features: tracking is lost
+};
+
+std::optional<Mat3> pixelHomography(const camera::Intrinsics& K, const Mat3& H) {
+  Mat3 Hp = K.A() * H * K.Ainv();
+  if (!Hp.allFinite() || std::abs(Hp(2, 2)) < 1e-12) return std::nullopt;
+  return Mat3(Hp / Hp(2, 2));
+}
+
+/// RANSAC on the visible features, the quality gate on its inliers in pixels
+/// (geometry/homography_quality.hpp), then the decomposition (as PlanarMotionEstimator::estimate).
+ImageEstimate estimateFromImages(const Correspondences& obs, const camera::Intrinsics& K, const Vec2& star,
+                                 geometry::PlanarMotionEstimator& estimator, const geometry::HomographyQualityOptions& gate,
+                                 const std::optional<Mat3>& H_prev, long periods_since, Rng& rng) {
+  using geometry::NoEstimateReason;
+  ImageEstimate out;
+  if (obs.num_visible < 4) {
+    out.lost = true;
+    out.reason = NoEstimateReason::TooFewFeatures;
+    out.message = fmt::format("{} features in view, fewer than 4", obs.num_visible);
+    return out;
+  }
+  std::vector<Vec2> md, mc, pd, pc;
+  for (std::size_t i = 0; i < obs.size(); ++i)
+    if (obs.visible[i]) {
+      md.push_back(obs.m_star[i]), mc.push_back(obs.m[i]);
+      pd.push_back(obs.pixel_star[i]), pc.push_back(obs.pixel[i]);
+    }
+  const auto fit = estimator.fitHomography(md, mc, rng);
+  const auto Hp = fit ? pixelHomography(K, fit->H) : std::nullopt;
+  if (!fit || !Hp) {
+    out.reason = NoEstimateReason::FitFailed;
+    out.message = fit ? "the pixel homography has h33 = 0" : std::string(fit.message());
+    return out;
+  }
+  std::vector<Vec2> in_d, in_c;
+  for (std::size_t i = 0; i < pd.size(); ++i)
+    if (fit->inlier[i]) in_d.push_back(pd[i]), in_c.push_back(pc[i]);
+  const int frames = static_cast<int>(std::clamp<long>(periods_since, 1, 1L << 20));
+  const auto q = geometry::checkHomography(*Hp, in_d, in_c, K.width, K.height, gate, H_prev, frames);
+  if (!q.ok()) {
+    out.reason = q.reason;
+    out.message = q.message;
+    return out;
+  }
+  auto est = estimator.fromFit(*fit, md, star, std::nullopt);
+  if (!est) {
+    out.reason = NoEstimateReason::Decomposition;
+    out.message = std::string(est.message());
+    return out;
+  }
+  out.est = *est;
+  out.H_px = Hp;
+  return out;
+}
+
+/// The measurement from a relocalisation's homography H (desired pixels -> current pixels): H in
+/// normalised co-ordinates, A^-1 H A (4.8), normalised as in homography.hpp, decomposed with the
+/// desired positions of all the selected features as the points that must lie in front.
+ImageEstimate fromRelocalisation(const tracking::Relocalisation& loc, const Correspondences& obs,
+                                 const camera::Intrinsics& K, const Vec2& star, geometry::PlanarMotionEstimator& estimator) {
+  ImageEstimate out;
+  geometry::HomographyEstimate fit;
+  fit.H = geometry::normaliseHomography(K.Ainv() * loc.H_cur_ref * K.A(), obs.m_star);
+  fit.num_inliers = loc.inliers;
+  fit.rms_transfer_error = loc.rms_px / K.alpha_x;
+  Vec2 c = Vec2::Zero();
+  for (const Vec2& m : obs.m_star) c += m / static_cast<double>(obs.m_star.size());
+  double s2 = 0.0;
+  for (const Vec2& m : obs.m_star) s2 += (m - c).squaredNorm() / static_cast<double>(obs.m_star.size());
+  fit.spread = std::sqrt(s2);
+  auto est = estimator.fromFit(fit, obs.m_star, star, std::nullopt);
+  if (!est) {
+    out.reason = geometry::NoEstimateReason::Decomposition;
+    out.message = "relocalisation: " + std::string(est.message());
+    return out;
+  }
+  out.est = *est;
+  out.H_px = loc.H_cur_ref;
+  return out;
+}
 
 }  // namespace
 
@@ -86,6 +177,16 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   Correspondences previous, calibrated;  // the last observation; a re-normalised copy
   bool have_previous = false, have_desired = false;
   HoldPolicy hold(ctl.Ts);  // the command of a period without a fresh measurement
+  // The homography quality gate of tracked images; its motion test allows the tracker's basin,
+  // about half a window per pyramid level (R4.5), per period since the last estimate.
+  const geometry::HomographyQualityOptions gate{
+      .min_inliers = sc.tracker.min_inliers,
+      .min_hull_fraction = sc.tracker.min_hull_fraction,
+      .max_condition = sc.tracker.max_condition,
+      .basin_px = 0.5 * sc.tracker.window * std::pow(2.0, sc.tracker.levels - 1)};
+  std::optional<Mat3> H_last = Mat3::Identity();  // the last accepted pixel homography (the first frame's)
+  long k_last = 0;
+  int no_estimate_periods = 0, relocalisations = 0;
   const Correspondences none;
 
   for (long k = 0; !stop; ++k) {
@@ -127,6 +228,8 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     ControlOutput control;
     const Vec2 position_error = state.eta.head<2>() - sc.eta0.head<2>();
     std::optional<std::string> no_command;  // why the law gave no command
+    geometry::NoEstimateReason no_estimate = geometry::NoEstimateReason::None;
+    bool relocalised = false;
     if (!controller.needs().image()) {
       auto cmd = controller.update({.obs = obs, .position_error_W = position_error, .velocity_W = plant.velocityW()});
       if (cmd) control = *cmd;
@@ -134,6 +237,43 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       fresh = true;
     } else if (!fresh) {
       control = hold.held();
+    } else if (tracked) {
+      // Images: the gated homography of the tracked features, or relocalisation when tracking is
+      // lost; a refused period holds the last command as a dropped frame does.
+      const camera::Intrinsics K_est = af.calibration ? miscalibrated(sc.camera, *af.calibration) : sc.camera;
+      const Vec2 star = af.calibration ? camera::normalisedFromPixel(K_est, ctrl_star_px) : ctrl_star;
+      ImageEstimate ie = estimateFromImages(obs, K_est, star, estimator, gate, H_last, k - k_last, ransac_rng);
+      if (ie.lost && sensor.images()->canRelocalise()) {
+        const auto loc = sensor.relocalise();
+        if (loc) {
+          ie = fromRelocalisation(*loc, obs, K_est, star, estimator);
+          relocalised = ie.est.has_value();
+        } else {
+          ie.message += "; relocalisation: " + std::string(loc.message());
+        }
+      }
+      if (ie.est) {
+        auto cmd = controller.update({.obs = obs,
+                                      .est = &*ie.est,
+                                      .position_error_W = position_error,
+                                      .velocity_W = plant.velocityW(),
+                                      .dstar_factor = af.dstar_factor});
+        if (!cmd) no_command = std::string(cmd.message());
+        if (cmd) {
+          control = *cmd;
+          hold.fresh(control);
+        }
+        H_last = ie.H_px;
+        k_last = k;
+        if (relocalised) ++relocalisations;
+      } else if (ie.lost && !sensor.images()->canRelocalise()) {
+        stop = StopEvent{Status::Lost, fmt::format("fewer than 4 features in view at t = {:.1f} s ({} left{})", t,
+                                                   obs.num_visible, sensor.lossDetail())};
+      } else {
+        control = hold.held();
+        no_estimate = ie.reason;
+        ++no_estimate_periods;
+      }
     } else if (obs.num_visible < 4) {
       stop = StopEvent{Status::Lost, fmt::format("fewer than 4 features in view at t = {:.1f} s ({} left{})", t,
                                                  obs.num_visible, sensor.lossDetail())};
@@ -144,11 +284,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       mc.clear();
       for (std::size_t i = 0; i < obs.size(); ++i)
         if (obs.visible[i]) md.push_back(obs.m_star[i]), mc.push_back(obs.m[i]);
-      const Vec2 star = af.calibration
-                            ? camera::normalisedFromPixel(miscalibrated(sc.camera, *af.calibration), ctrl_star_px)
-                            : ctrl_star;
-      const auto est = tracked ? estimator.estimate(md, mc, star, std::nullopt, ransac_rng)
-                               : estimator.estimate(md, mc, obs.m_star[controlled], obs.m[controlled], ransac_rng);
+      const auto est = estimator.estimate(md, mc, obs.m_star[controlled], obs.m[controlled], ransac_rng);
       if (!est) {
         stop = StopEvent{Status::Lost, fmt::format("homography estimation failed at t = {:.1f} s: {}", t, est.message())};
       } else {
@@ -182,7 +318,10 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
                         .e = control.e,
                         .n_features = obs.num_visible,
                         .fault = af.any,
-                        .fresh_measurement = fresh},
+                        .fresh_measurement = fresh,
+                        .no_estimate = no_estimate != geometry::NoEstimateReason::None,
+                        .no_estimate_reason = static_cast<int>(no_estimate),
+                        .relocalised = relocalised},
                        folder->row);
       folder->timeseries.row(folder->row);
       for (std::size_t i = 0; i < obs.size(); ++i) {
@@ -222,6 +361,8 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   }
 
   Outcome o = outcome.finish(stop);
+  o.no_estimate_periods = no_estimate_periods;
+  o.relocalisations = relocalisations;
   if (traj) traj->min_features = o.min_features;
   o.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   o.realtime_factor = o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0;

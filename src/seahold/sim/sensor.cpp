@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "seahold/core/error.hpp"
 #include "seahold/scene/seabed_texture.hpp"
 
 namespace seahold::sim {
@@ -34,6 +35,8 @@ ImageSensorOptions imageSensorOptions(const io::Scenario& sc) {
   o.tracker.levels = sc.tracker.levels;
   o.tracker.x84 = sc.tracker.x84;
   o.tracker.photometric_normalisation = sc.tracker.photometric;
+  if (sc.tracker.relocalise)
+    o.relocaliser = tracking::RelocaliserOptions{.method = *tracking::descriptorMethodFromString(sc.tracker.relocalise_method)};
   return o;
 }
 
@@ -66,6 +69,11 @@ const Correspondences& Sensor::observe(const Pose& wMc, double t, Rng& rng, cons
   if (af.frozen_camera && last_) return *last_;
   last_ = &points_->observe(wMc, rng);
   return *last_;
+}
+
+core::Result<tracking::Relocalisation> Sensor::relocalise() {
+  SEAHOLD_CHECK(images_ && images_->canRelocalise(), "Sensor::relocalise: no image sensor with a relocaliser");
+  return images_->relocalise();
 }
 
 std::string Sensor::lossDetail() const {

@@ -23,6 +23,9 @@ class Sensor {
   const Correspondences& observe(const Pose& wMc, double t, Rng& rng, const ActiveFaults& af);
   /// The image sensor, or nullptr for ideal points.
   const ImageSensor* images() const { return images_.get(); }
+  /// Relocalisation of the current frame against the desired one (ImageSensor::relocalise).
+  /// Precondition: images() && images()->canRelocalise().
+  core::Result<tracking::Relocalisation> relocalise();
   /// ", the last lost by <reason>" for an image sensor that lost a feature, else empty.
   std::string lossDetail() const;
 

@@ -18,6 +18,12 @@ struct TimeseriesRow {
   int n_features = 0;       ///< features in view
   bool fault = false;       ///< a fault of the scenario was active
   bool fresh_measurement = false;  ///< a new measurement reached the law
+  /// The quality gate refused the period's homography (the command was held); its reason's
+  /// code (geometry::NoEstimateReason: 1 too_few_features ... 7 frame_unusable, 0 none).
+  bool no_estimate = false;
+  int no_estimate_reason = 0;
+  int features_reacquired = 0;     ///< features admitted by re-acquisition in this period
+  bool relocalised = false;        ///< the measurement came from relocalisation
 };
 
 /// The column names, units in the names, in file order.
