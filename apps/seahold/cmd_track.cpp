@@ -61,12 +61,13 @@ struct TrackArgs {
   std::string out;
   int features = 20;
   int window = 21;
-  int levels = 1;
+  int levels = tracking::TrackerOptions{}.levels;  // 3: the tracker's default
   std::string x84 = "on";
   std::string camera_file;
   bool photometric = false;
   double max_mpixel = 64.0;  ///< larger frames are refused from their headers
   std::string relocalise = "on";
+  int reacquire_below = 0;  ///< > 0: re-acquire features when fewer are tracked
   std::string relocalise_method = "sift";
 };
 
@@ -294,7 +295,8 @@ void trackCommand(const TrackArgs& a) {
                                          .window = a.window,
                                          .levels = a.levels,
                                          .x84 = a.x84 == "on",
-                                         .photometric_normalisation = a.photometric};
+                                         .photometric_normalisation = a.photometric,
+                                         .reacquire_below = a.reacquire_below};
   if (const auto problem = options.validate()) throw InputError("command line", "tracker options", "", *problem);
   const camera::Intrinsics K = loadCamera(a.camera_file);
   if (!(a.max_mpixel > 0 && a.max_mpixel <= 1024))
@@ -345,7 +347,7 @@ void trackCommand(const TrackArgs& a) {
   cv::Mat bgr;
   std::string end;
   bool input_ended_early = false;
-  int frame = 0, last_estimate = 0, no_estimates = 0, relocalisations = 0;
+  int frame = 0, last_estimate = 0, no_estimates = 0, relocalisations = 0, reacquired = 0;
   std::optional<Mat3> H_last = Mat3::Identity();  // frame 0 is the reference
   std::map<std::string, int> reasons;
   auto writeMotion = [&](const MotionRow& row, const char* status) {
@@ -377,11 +379,16 @@ void trackCommand(const TrackArgs& a) {
         row = MotionRow{motionFields(loc->H_cur_ref, nullptr), geometry::NoEstimateReason::None, "", loc->H_cur_ref};
         status = "relocalised";
         ++relocalisations;
+        // Tracking restarts from the relocalised features (tracked from this frame on).
+        if (!tracker.relocate(grey, loc->H_cur_ref))
+          spdlog::debug("seahold track: frame {}: relocalised, but fewer than 4 features registered", frame);
       } else {
         row.message += "; relocalisation: " + std::string(loc.message());
       }
     }
     writeMotion(row, status);
+    // Re-acquisition when the tracker asks for it, through this frame's accepted homography.
+    if (row.H_px && a.reacquire_below > 0) reacquired += tracker.reacquire(grey, *row.H_px);
     if (video.isOpened()) {
       drawOverlay(grey, tracker, frame, bgr);
       video.write(bgr);
@@ -431,8 +438,8 @@ void trackCommand(const TrackArgs& a) {
                frame + 1, lost[0], tracker.features().size(), lost[1], lost[2], lost[3], lost[4]);
   std::string why;
   for (const auto& [reason, n] : reasons) why += fmt::format("{}{} {}", why.empty() ? "" : ", ", reason, n);
-  spdlog::info("seahold track: {} frames without an estimate{}{}; {} relocalised", no_estimates, why.empty() ? "" : ": ",
-               why, relocalisations);
+  spdlog::info("seahold track: {} frames without an estimate{}{}; {} relocalised; {} features re-acquired", no_estimates,
+               why.empty() ? "" : ": ", why, relocalisations, reacquired);
   // A sequence cut short (a truncated video, an unreadable frame) is bad input: the frames read
   // are recorded, and the command says what was wrong.
   if (input_ended_early)
@@ -455,6 +462,9 @@ void registerTrackCommand(CLI::App& app) {
   cmd->add_flag("--photometric", args->photometric, "photometric normalisation per window (R4.6)");
   cmd->add_option("--relocalise", args->relocalise,
                   "when tracking is lost, match SIFT/ORB descriptors against the first frame: on|off")
+      ->capture_default_str();
+  cmd->add_option("--reacquire-below", args->reacquire_below,
+                  "re-acquire features through the current homography when fewer are tracked (0: never)")
       ->capture_default_str();
   cmd->add_option("--relocalise-method", args->relocalise_method, "descriptors of the relocalisation: sift|orb")
       ->capture_default_str();

@@ -25,11 +25,18 @@ seabed:                      # the rendered scene (sensor: images)
   clear_half_width: 0.0      # > 0: the texture is erased (flat mean albedo) where |y| < this, m: a bottom
                              # textured only near the image's sway-wise edges (the ch. 7 failure, 7.3.3)
 tracker:                     # the feature tracker (sensor: images)
-  features: 20
-  window: 21
-  levels: 1
+  features: 20               # N of R4.1, [4, 1000]
+  window: 21                 # odd tracking window, 7..25 px (R4.4)
+  levels: 3                  # pyramid levels, 1..6 (R4.5; 1 = the thesis's single-resolution tracker)
+  selection_block: 3         # odd Shi-Tomasi scoring block, 3..window px; the window's lambda_min is only an acceptance test
+  min_distance: 10.0         # px between two selected features, [0, 1000]
+  grid: 0                    # 0..64; > 0: at most ceil(features / grid^2) features in each cell of a grid x grid bucketing
   x84: true
-  photometric: false
+  photometric: true          # gain + offset per window (R4.6); false = the thesis's tracker
+  reference: true            # register each feature against its first-frame window (no drift); false = frame to frame (the thesis)
+  x84_frames: 3              # 1..1000 consecutive X84 outlier frames before a feature is dropped (1 = the thesis)
+  reacquire: false           # add features where coverage is thin when fewer than reacquire_below are tracked
+  reacquire_below: 10        # 1..tracker.features
   relocalise: true           # tracking lost (< 4 features): SIFT/ORB matching of the frame against the desired image, RANSAC
   relocalise_method: sift    # sift | orb (tracking/relocaliser.hpp)
   # The homography quality gate (geometry/homography_quality.hpp): a refused homography is a

@@ -32,8 +32,16 @@ TEST(Timeseries, EachFieldLandsInItsNamedColumn) {
   r.n_features = 23;
   r.fault = true;
   r.fresh_measurement = false;
+  r.no_estimate = true;
+  r.no_estimate_reason = 4;
+  r.features_reacquired = 7;
+  r.relocalised = true;
   std::vector<double> v(timeseriesColumns().size());
   timeseriesValues(r, v);
+  EXPECT_EQ(v[column("no_estimate")], 1.0);
+  EXPECT_EQ(v[column("no_estimate_reason")], 4.0);
+  EXPECT_EQ(v[column("features_reacquired")], 7.0);
+  EXPECT_EQ(v[column("relocalised")], 1.0);
   EXPECT_EQ(v[column("t_s")], 12.5);
   EXPECT_EQ(v[column("z_m")], 3.0);
   EXPECT_EQ(v[column("yaw_rad")], 6.0);

@@ -163,8 +163,21 @@ Scenario loadScenario(const ScenarioRequest& request) {
   tk.window = static_cast<int>(r.integer("tracker.window", 7, 25));
   if (tk.window % 2 == 0) r.fail("tracker.window", std::to_string(tk.window), "an odd window size in [7, 25]");
   tk.levels = static_cast<int>(r.integer("tracker.levels", 1, 6));
+  tk.selection_block = static_cast<int>(r.integer("tracker.selection_block", 3, 25));
+  if (tk.selection_block % 2 == 0 || tk.selection_block > tk.window)
+    r.fail("tracker.selection_block", std::to_string(tk.selection_block),
+           "an odd block size from 3 to tracker.window (" + std::to_string(tk.window) + ")");
+  tk.min_distance = r.inRange("tracker.min_distance", 0.0, 1000.0);
+  tk.grid = static_cast<int>(r.integer("tracker.grid", 0, 64));
   tk.x84 = r.boolean("tracker.x84");
   tk.photometric = r.boolean("tracker.photometric");
+  tk.reference = r.boolean("tracker.reference");
+  tk.x84_frames = static_cast<int>(r.integer("tracker.x84_frames", 1, 1000));
+  tk.reacquire = r.boolean("tracker.reacquire");
+  tk.reacquire_below = static_cast<int>(r.integer("tracker.reacquire_below", 1, 1000));
+  if (tk.reacquire_below > tk.features)
+    r.fail("tracker.reacquire_below", std::to_string(tk.reacquire_below),
+           "at most tracker.features (" + std::to_string(tk.features) + ")");
   tk.relocalise = r.boolean("tracker.relocalise");
   tk.relocalise_method = r.text("tracker.relocalise_method");
   if (tk.relocalise_method != "sift" && tk.relocalise_method != "orb")

@@ -77,9 +77,16 @@ struct SeabedConfig {
 struct TrackerConfig {
   int features = 20;
   int window = 21;
-  int levels = 1;
+  int levels = 3;
+  int selection_block = 3;    ///< odd side of the Shi-Tomasi scoring block, 3..window
+  double min_distance = 10.0; ///< px between two selected features
+  int grid = 0;               ///< > 0: at most ceil(features / grid^2) features per cell of grid x grid
   bool x84 = true;
-  bool photometric = false;
+  bool photometric = true;
+  bool reference = true;     ///< register against the reference window (tracking/tracker.hpp)
+  int x84_frames = 3;        ///< consecutive outlier frames before X84 drops a feature
+  bool reacquire = false;    ///< add features when fewer than reacquire_below are tracked
+  int reacquire_below = 10;
   bool relocalise = true;               ///< descriptor relocalisation when tracking is lost
   std::string relocalise_method = "sift";  ///< sift | orb
   int min_inliers = 6;                  ///< the homography quality gate (geometry/homography_quality.hpp)

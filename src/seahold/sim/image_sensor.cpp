@@ -36,7 +36,9 @@ ImageSensor::ImageSensor(const ImageSensorOptions& options)
 
 core::Result<tracking::Relocalisation> ImageSensor::relocalise() {
   SEAHOLD_CHECK(relocaliser_ && relocaliser_->hasReference(), "ImageSensor::relocalise: no relocaliser or no first frame");
-  return relocaliser_->locate(frame_);
+  auto loc = relocaliser_->locate(frame_);
+  if (loc && tracker_.relocate(frame_, loc->H_cur_ref)) fillCorrespondences();
+  return loc;
 }
 
 const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rng, const FrameFaults& faults) {
@@ -73,6 +75,11 @@ const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rn
   } else {
     tracker_.track(frame_);
   }
+  fillCorrespondences();
+  return obs_;
+}
+
+void ImageSensor::fillCorrespondences() {
   const auto& features = tracker_.features();
   const camera::Intrinsics& K = options_.render.camera;
   obs_.m.resize(features.size());
@@ -90,7 +97,13 @@ const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rn
     obs_.visible[i] = f.tracked() ? 1 : 0;
     obs_.num_visible += obs_.visible[i];
   }
-  return obs_;
+}
+
+int ImageSensor::reacquire(const Mat3& H_cur_ref) {
+  if (!tracker_.started() || tracker_.options().reacquire_below <= 0) return 0;
+  const int n = tracker_.reacquire(frame_, H_cur_ref);
+  if (n > 0) fillCorrespondences();
+  return n;
 }
 
 std::string ImageSensor::lastLossReason() const {

@@ -49,9 +49,16 @@ class ImageSensor {
   std::string lastLossReason() const;
   bool canRelocalise() const { return relocaliser_ != nullptr; }
   /// The homography of the desired (first) image to the current frame from descriptor matching
-  /// (tracking/relocaliser.hpp), or why there is none. Precondition: canRelocalise() and a frame
-  /// was observed.
+  /// (tracking/relocaliser.hpp), or why there is none. On success the tracker restarts from it
+  /// (Tracker::relocate) and correspondences() holds the relocated features. Precondition:
+  /// canRelocalise() and a frame was observed.
   core::Result<tracking::Relocalisation> relocalise();
+  /// When the tracker asks for it (fewer than reacquire_below tracked), new features in the
+  /// current frame given their desired positions through H_cur_ref (desired pixels -> current
+  /// pixels, the period's accepted estimate) and the reference image (Tracker::reacquire);
+  /// returns the number admitted, and correspondences() then holds them.
+  int reacquire(const Mat3& H_cur_ref);
+  const Correspondences& correspondences() const { return obs_; }
 
  private:
   ImageSensorOptions options_;
@@ -59,6 +66,8 @@ class ImageSensor {
   std::unique_ptr<scene::Renderer> faulty_renderer_;  ///< lamp / snow variant, built on demand
   double faulty_lamp_ = 1.0;
   double faulty_snow_ = 0.0;
+  void fillCorrespondences();
+
   tracking::Tracker tracker_;
   std::unique_ptr<tracking::Relocaliser> relocaliser_;  ///< its reference is the first frame
   cv::Mat frame_;

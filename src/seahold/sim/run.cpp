@@ -186,7 +186,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       .basin_px = 0.5 * sc.tracker.window * std::pow(2.0, sc.tracker.levels - 1)};
   std::optional<Mat3> H_last = Mat3::Identity();  // the last accepted pixel homography (the first frame's)
   long k_last = 0;
-  int no_estimate_periods = 0, relocalisations = 0;
+  int no_estimate_periods = 0, relocalisations = 0, features_reacquired = 0;
   const Correspondences none;
 
   for (long k = 0; !stop; ++k) {
@@ -230,6 +230,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     std::optional<std::string> no_command;  // why the law gave no command
     geometry::NoEstimateReason no_estimate = geometry::NoEstimateReason::None;
     bool relocalised = false;
+    int reacquired = 0;
     if (!controller.needs().image()) {
       auto cmd = controller.update({.obs = obs, .position_error_W = position_error, .velocity_W = plant.velocityW()});
       if (cmd) control = *cmd;
@@ -266,6 +267,10 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
         H_last = ie.H_px;
         k_last = k;
         if (relocalised) ++relocalisations;
+        // Re-acquisition when the tracker asks for it, from this period's accepted homography;
+        // the new features are seen from the next period on.
+        reacquired = sensor.reacquire(*ie.H_px);
+        features_reacquired += reacquired;
       } else if (ie.lost && !sensor.images()->canRelocalise()) {
         stop = StopEvent{Status::Lost, fmt::format("fewer than 4 features in view at t = {:.1f} s ({} left{})", t,
                                                    obs.num_visible, sensor.lossDetail())};
@@ -321,6 +326,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
                         .fresh_measurement = fresh,
                         .no_estimate = no_estimate != geometry::NoEstimateReason::None,
                         .no_estimate_reason = static_cast<int>(no_estimate),
+                        .features_reacquired = reacquired,
                         .relocalised = relocalised},
                        folder->row);
       folder->timeseries.row(folder->row);
@@ -363,6 +369,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   Outcome o = outcome.finish(stop);
   o.no_estimate_periods = no_estimate_periods;
   o.relocalisations = relocalisations;
+  o.features_reacquired = features_reacquired;
   if (traj) traj->min_features = o.min_features;
   o.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   o.realtime_factor = o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0;

@@ -26,6 +26,8 @@ class Sensor {
   /// Relocalisation of the current frame against the desired one (ImageSensor::relocalise).
   /// Precondition: images() && images()->canRelocalise().
   core::Result<tracking::Relocalisation> relocalise();
+  /// ImageSensor::reacquire; 0 for ideal points.
+  int reacquire(const Mat3& H_cur_ref);
   /// ", the last lost by <reason>" for an image sensor that lost a feature, else empty.
   std::string lossDetail() const;
 

@@ -1,0 +1,67 @@
+// The loop on images through perception faults: a period whose homography the quality gate
+// refuses holds the last command (no_estimate in timeseries.csv), and a camera that comes back
+// after the tracker lost its features is relocalised against the desired image.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "seahold/sim/run.hpp"
+#include "seahold/sim/timeseries.hpp"
+
+namespace seahold::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// An occluder over 90 % of the image for 4 s: the tracker loses nearly every feature; the loop
+// neither stops nor uses a degenerate homography; it holds through no_estimate periods or
+// relocalises, and ends held.
+TEST(NoEstimate, OccludedCameraIsHeldThroughAndRelocalised) {
+  const fs::path dir = fs::temp_directory_path() / ("seahold-no-estimate-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const io::Scenario sc = io::loadScenario(
+      {.preset = "ch7-vs-1", .sets = {"duration=40", "faults=[{type: occluder, start: 10, duration: 4, severity: 0.9}]"}});
+  const Outcome o = runScenario(sc, {.out_dir = dir});
+  EXPECT_EQ(o.stop_reason.find("fewer than 4 features"), std::string::npos) << o.stop_reason;
+  EXPECT_GT(o.no_estimate_periods + o.relocalisations, 0);
+  std::printf("occluder 90 %%: %s; %d no_estimate periods, %d relocalisations, %d features re-acquired\n",
+              toString(o.status).c_str(), o.no_estimate_periods, o.relocalisations, o.features_reacquired);
+  // The totals of summary.json are the sums of the per-period columns.
+  std::ifstream js(dir / "summary.json");
+  const auto j = nlohmann::json::parse(js);
+  EXPECT_EQ(j.at("no_estimate_periods").get<int>(), o.no_estimate_periods);
+  EXPECT_EQ(j.at("relocalisations").get<int>(), o.relocalisations);
+  std::ifstream ts(dir / "timeseries.csv");
+  std::string line;
+  std::getline(ts, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
+  const auto col = [&](const std::string& n) { return std::find(header.begin(), header.end(), n) - header.begin(); };
+  const auto i_ne = col("no_estimate"), i_reason = col("no_estimate_reason"), i_rel = col("relocalised");
+  ASSERT_LT(static_cast<std::size_t>(i_rel), header.size());
+  int sum_ne = 0, sum_rel = 0;
+  while (std::getline(ts, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
+    sum_ne += v[i_ne] > 0.5;
+    sum_rel += v[i_rel] > 0.5;
+    if (v[i_ne] > 0.5) EXPECT_GT(v[i_reason], 0.5);  // a refusal always has its reason
+    else EXPECT_EQ(v[i_reason], 0.0);
+  }
+  EXPECT_EQ(sum_ne, o.no_estimate_periods);
+  EXPECT_EQ(sum_rel, o.relocalisations);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace seahold::sim
