@@ -13,7 +13,7 @@
 
 #include "cli_runner.hpp"
 
-namespace seahold::test {
+namespace seahold::testing {
 namespace {
 
 namespace fs = std::filesystem;
@@ -119,4 +119,4 @@ TEST(TrackNoEstimate, BadRelocaliseMethodNamesTheOption) {
 }
 
 }  // namespace
-}  // namespace seahold::test
+}  // namespace seahold::testing
