@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 // An occluder over 90 % of the image for 4 s: the tracker loses nearly every feature; the loop
 // neither stops nor uses a degenerate homography; it holds through no_estimate periods or
-// relocalises, and ends held.
+// relocalises, and is neither lost nor diverged at the end.
 TEST(NoEstimate, OccludedCameraIsHeldThroughAndRelocalised) {
   const fs::path dir = fs::temp_directory_path() / ("seahold-no-estimate-" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -31,6 +31,7 @@ TEST(NoEstimate, OccludedCameraIsHeldThroughAndRelocalised) {
       {.preset = "ch7-vs-1", .sets = {"duration=40", "faults=[{type: occluder, start: 10, duration: 4, severity: 0.9}]"}});
   const Outcome o = runScenario(sc, {.out_dir = dir});
   EXPECT_EQ(o.stop_reason.find("fewer than 4 features"), std::string::npos) << o.stop_reason;
+  EXPECT_TRUE(o.status != Status::Lost && o.status != Status::Diverged) << o.stop_reason;
   EXPECT_GT(o.no_estimate_periods + o.relocalisations, 0);
   std::printf("occluder 90 %%: %s; %d no_estimate periods, %d relocalisations, %d features re-acquired\n",
               toString(o.status).c_str(), o.no_estimate_periods, o.relocalisations, o.features_reacquired);

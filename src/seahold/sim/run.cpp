@@ -259,10 +259,18 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
                                       .position_error_W = position_error,
                                       .velocity_W = plant.velocityW(),
                                       .dstar_factor = af.dstar_factor});
-        if (!cmd) no_command = std::string(cmd.message());
         if (cmd) {
           control = *cmd;
           hold.fresh(control);
+        } else if (relocalised && obs.num_visible < 4) {
+          // Relocalised, but the tracker could not restart its features: a law that needs them
+          // (the 2-D laws' centroid) has no measurement; the period is held.
+          control = hold.held();
+          no_estimate = geometry::NoEstimateReason::TooFewFeatures;
+          ++no_estimate_periods;
+          relocalised = false;
+        } else {
+          no_command = std::string(cmd.message());
         }
         H_last = ie.H_px;
         k_last = k;
