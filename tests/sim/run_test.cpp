@@ -72,8 +72,8 @@ TEST(ClosedLoop, SameSeedGivesIdenticalFiles) {
   const std::string ta = slurp(a / "timeseries.csv");
   EXPECT_GT(ta.size(), 1000u);
   const std::string header = ta.substr(0, ta.find('\n'));
-  EXPECT_TRUE(header.ends_with(",n_features,fault,fresh_measurement")) << header;
-  EXPECT_NE(ta.find(",0,1\n"), std::string::npos);  // no fault, a fresh measurement every period
+  EXPECT_TRUE(header.ends_with(",n_features,fault,fresh_measurement,no_estimate,no_estimate_reason,features_reacquired,relocalised")) << header;
+  EXPECT_NE(ta.find(",0,1,0,0,0,0\n"), std::string::npos);  // no fault, a fresh measurement every period, no refusal
   EXPECT_EQ(ta, slurp(b / "timeseries.csv"));
   EXPECT_TRUE(fs::exists(a / "summary.json"));
   EXPECT_TRUE(fs::exists(a / "scenario.yaml"));
