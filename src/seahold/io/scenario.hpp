@@ -90,6 +90,11 @@ struct TrackerConfig {
   int x84_frames = 3;        ///< consecutive outlier frames before X84 drops a feature
   bool reacquire = false;    ///< add features when fewer than reacquire_below are tracked
   int reacquire_below = 10;
+  bool relocalise = true;               ///< descriptor relocalisation when tracking is lost
+  std::string relocalise_method = "sift";  ///< sift | orb
+  int min_inliers = 6;                  ///< the homography quality gate (geometry/homography_quality.hpp)
+  double min_hull_fraction = 0.005;
+  double max_condition = 1e5;
 };
 
 inline constexpr double kMinIntegrationStep = 1e-5;  ///< s

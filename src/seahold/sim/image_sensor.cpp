@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "seahold/core/error.hpp"
+
 namespace seahold::sim {
 
 namespace {
@@ -28,7 +30,16 @@ scene::SeabedTexture seabedTexture(const ImageSensorOptions& o) {
 }  // namespace
 
 ImageSensor::ImageSensor(const ImageSensorOptions& options)
-    : options_(options), renderer_(options.render, seabedTexture(options)), tracker_(options.tracker) {}
+    : options_(options), renderer_(options.render, seabedTexture(options)), tracker_(options.tracker) {
+  if (options.relocaliser) relocaliser_ = std::make_unique<tracking::Relocaliser>(*options.relocaliser);
+}
+
+core::Result<tracking::Relocalisation> ImageSensor::relocalise() {
+  SEAHOLD_CHECK(relocaliser_ && relocaliser_->hasReference(), "ImageSensor::relocalise: no relocaliser or no first frame");
+  auto loc = relocaliser_->locate(frame_);
+  if (loc && tracker_.relocate(frame_, loc->H_cur_ref)) fillCorrespondences();
+  return loc;
+}
 
 const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rng, const FrameFaults& faults) {
   if (!faults.frozen || frame_.empty()) {
@@ -58,8 +69,17 @@ const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rn
                  cvRound(r * (1 << kShift)), cv::Scalar(kOccluderDn), cv::FILLED, cv::LINE_AA, kShift);
     }
   }
-  if (!tracker_.started()) tracker_.start(frame_);
-  else tracker_.track(frame_);
+  if (!tracker_.started()) {
+    tracker_.start(frame_);
+    if (relocaliser_) relocaliser_->setReference(frame_);
+  } else {
+    tracker_.track(frame_);
+  }
+  fillCorrespondences();
+  return obs_;
+}
+
+void ImageSensor::fillCorrespondences() {
   const auto& features = tracker_.features();
   const camera::Intrinsics& K = options_.render.camera;
   obs_.m.resize(features.size());
@@ -77,7 +97,13 @@ const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rn
     obs_.visible[i] = f.tracked() ? 1 : 0;
     obs_.num_visible += obs_.visible[i];
   }
-  return obs_;
+}
+
+int ImageSensor::reacquire(const Mat3& H_cur_ref) {
+  if (!tracker_.started() || tracker_.options().reacquire_below <= 0) return 0;
+  const int n = tracker_.reacquire(frame_, H_cur_ref);
+  if (n > 0) fillCorrespondences();
+  return n;
 }
 
 std::string ImageSensor::lastLossReason() const {

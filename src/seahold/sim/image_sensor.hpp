@@ -12,6 +12,8 @@
 #include "seahold/core/random.hpp"
 #include "seahold/scene/renderer.hpp"
 #include "seahold/sim/correspondences.hpp"
+#include "seahold/core/result.hpp"
+#include "seahold/tracking/relocaliser.hpp"
 #include "seahold/tracking/tracker.hpp"
 
 namespace seahold::sim {
@@ -21,6 +23,7 @@ struct ImageSensorOptions {
   tracking::TrackerOptions tracker;
   bool sensor_noise = true;  ///< shot + read noise and 8-bit quantisation (off: noise-free frames)
   double clear_half_width_m = 0.0;  ///< > 0: texture erased where |y_w| < this (a strip along x)
+  std::optional<tracking::RelocaliserOptions> relocaliser;  ///< set: relocalisation is available
 };
 
 /// Faults of one frame (fault_schedule.hpp): applied to the rendered image before tracking.
@@ -44,6 +47,18 @@ class ImageSensor {
   const camera::Intrinsics& intrinsics() const { return options_.render.camera; }
   /// Why the most recently lost feature was lost ("" if none was lost).
   std::string lastLossReason() const;
+  bool canRelocalise() const { return relocaliser_ != nullptr; }
+  /// The homography of the desired (first) image to the current frame from descriptor matching
+  /// (tracking/relocaliser.hpp), or why there is none. On success the tracker restarts from it
+  /// (Tracker::relocate) and correspondences() holds the relocated features. Precondition:
+  /// canRelocalise() and a frame was observed.
+  core::Result<tracking::Relocalisation> relocalise();
+  /// When the tracker asks for it (fewer than reacquire_below tracked), new features in the
+  /// current frame given their desired positions through H_cur_ref (desired pixels -> current
+  /// pixels, the period's accepted estimate) and the reference image (Tracker::reacquire);
+  /// returns the number admitted, and correspondences() then holds them.
+  int reacquire(const Mat3& H_cur_ref);
+  const Correspondences& correspondences() const { return obs_; }
 
  private:
   ImageSensorOptions options_;
@@ -51,7 +66,10 @@ class ImageSensor {
   std::unique_ptr<scene::Renderer> faulty_renderer_;  ///< lamp / snow variant, built on demand
   double faulty_lamp_ = 1.0;
   double faulty_snow_ = 0.0;
+  void fillCorrespondences();
+
   tracking::Tracker tracker_;
+  std::unique_ptr<tracking::Relocaliser> relocaliser_;  ///< its reference is the first frame
   cv::Mat frame_;
   Correspondences obs_;
 };

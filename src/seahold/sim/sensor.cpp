@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "seahold/core/error.hpp"
 #include "seahold/scene/seabed_texture.hpp"
 
 namespace seahold::sim {
@@ -37,6 +38,11 @@ ImageSensorOptions imageSensorOptions(const io::Scenario& sc) {
   o.tracker.grid = sc.tracker.grid;
   o.tracker.x84 = sc.tracker.x84;
   o.tracker.photometric_normalisation = sc.tracker.photometric;
+  o.tracker.reference_registration = sc.tracker.reference;
+  o.tracker.x84_frames = sc.tracker.x84_frames;
+  o.tracker.reacquire_below = sc.tracker.reacquire ? sc.tracker.reacquire_below : 0;
+  if (sc.tracker.relocalise)
+    o.relocaliser = tracking::RelocaliserOptions{.method = *tracking::descriptorMethodFromString(sc.tracker.relocalise_method)};
   return o;
 }
 
@@ -70,6 +76,13 @@ const Correspondences& Sensor::observe(const Pose& wMc, double t, Rng& rng, cons
   last_ = &points_->observe(wMc, rng);
   return *last_;
 }
+
+core::Result<tracking::Relocalisation> Sensor::relocalise() {
+  SEAHOLD_CHECK(images_ && images_->canRelocalise(), "Sensor::relocalise: no image sensor with a relocaliser");
+  return images_->relocalise();
+}
+
+int Sensor::reacquire(const Mat3& H_cur_ref) { return images_ ? images_->reacquire(H_cur_ref) : 0; }
 
 std::string Sensor::lossDetail() const {
   if (!images_) return "";
