@@ -24,10 +24,33 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 
+# The Python module (python/): on by default when Debian's pybind11 is installed. It is built
+# against /usr/bin/python3 (the interpreter with numpy), not whichever python3 is first on PATH.
+if(NOT DEFINED SEAHOLD_PYTHON OR SEAHOLD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the module")
+  endif()
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+endif()
+set(seahold_python_default OFF)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(seahold_python_default ON)
+endif()
+option(SEAHOLD_PYTHON "Build the seahold Python module (needs pybind11 and numpy)" ${seahold_python_default})
+if(SEAHOLD_PYTHON)
+  if(NOT (Python3_FOUND AND pybind11_FOUND))
+    message(FATAL_ERROR "SEAHOLD_PYTHON needs /usr/bin/python3 with numpy and pybind11 (bash scripts/setup.sh)")
+  endif()
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-deprecated-enum-enum-conversion)
 # Eigen's fixed-size types are aligned; keep the same ABI in every target.
 add_compile_definitions(SEAHOLD_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
+include(GNUInstallDirs)
 include(cmake/seahold_module.cmake)
 
 # Modules in data-flow order; each folder defines seahold_<module> and seahold::<module>.
@@ -49,6 +72,12 @@ if(SEAHOLD_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+include(cmake/seahold_package.cmake)
+
+if(SEAHOLD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(SEAHOLD_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)

@@ -1,12 +1,22 @@
 # seahold_module(NAME SOURCES ... DEPS ...)
 # One static library per module, seahold_<NAME>, aliased seahold::<NAME>.
 # Public headers live beside their sources and are included as <seahold/NAME/file.hpp>.
+# With SEAHOLD_PYTHON the libraries are compiled position independent (-fPIC), as the Python
+# module links them into a shared object; executables keep their flags.
 function(seahold_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(seahold_${name} STATIC ${ARG_SOURCES})
+  set_target_properties(seahold_${name} PROPERTIES POSITION_INDEPENDENT_CODE ${SEAHOLD_PYTHON})
   add_library(seahold::${name} ALIAS seahold_${name})
-  target_include_directories(seahold_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(seahold_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(seahold_${name} PUBLIC ${ARG_DEPS})
+  # Installed as seahold::NAME (cmake/seahold_package.cmake): the library and its public headers.
+  set_target_properties(seahold_${name} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS seahold_${name} EXPORT seaholdTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/seahold/${name}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/seahold/${name}
+          FILES_MATCHING PATTERN "*.hpp")
+  set_property(GLOBAL APPEND PROPERTY SEAHOLD_INSTALLED_MODULES seahold_${name})
 endfunction()
 
 # seahold_test(NAME SOURCES ... DEPS ...): one GoogleTest executable registered with CTest.

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libopencv-dev libboost-dev libyaml-cpp-dev libcli11-dev
   libspdlog-dev libfmt-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy python3-pytest pybind11-dev python3-pybind11
   clang libclang-rt-14-dev
 )
 missing=()

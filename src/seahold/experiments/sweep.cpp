@@ -46,15 +46,6 @@ std::vector<std::string> splitOn(const std::string& s, char sep) {
 constexpr std::size_t kMaxValues = 100000;
 constexpr std::size_t kMaxPoints = 100000;
 
-std::vector<std::string> resultColumns(const std::vector<GridAxis>& axes) {
-  std::vector<std::string> cols;
-  for (const auto& a : axes) cols.push_back(a.key);
-  for (const char* c : {"status", "on_station", "settling_time_s", "final_x_m", "final_y_m", "final_z_m",
-                        "final_roll_deg", "final_pitch_deg", "final_yaw_deg", "max_excursion_m", "limit_cycle_m",
-                        "drift_mps", "min_features", "sim_time_s", "stop_reason"})
-    cols.push_back(c);
-  return cols;
-}
 
 std::vector<std::string> resultCells(const std::vector<double>& values, const sim::Outcome& o) {
   std::vector<std::string> cells;
@@ -158,6 +149,16 @@ void checkSameSweep(const std::filesystem::path& file, const nlohmann::json& fol
 }
 
 }  // namespace
+
+std::vector<std::string> resultColumns(const std::vector<GridAxis>& axes) {
+  std::vector<std::string> cols;
+  for (const auto& a : axes) cols.push_back(a.key);
+  for (const char* c : {"status", "on_station", "settling_time_s", "final_x_m", "final_y_m", "final_z_m",
+                        "final_roll_deg", "final_pitch_deg", "final_yaw_deg", "max_excursion_m", "limit_cycle_m",
+                        "drift_mps", "min_features", "sim_time_s", "stop_reason"})
+    cols.push_back(c);
+  return cols;
+}
 
 GridAxis parseGridAxis(const std::string& text) {
   const auto eq = text.find('=');

@@ -60,6 +60,11 @@ struct SweepResult {
   double wall_time_s = 0.0;
 };
 
+/// The columns of results.csv: the axes' keys, then status, on_station, settling_time_s, the final
+/// position and attitude errors, max_excursion_m, limit_cycle_m, drift_mps, min_features,
+/// sim_time_s and stop_reason.
+std::vector<std::string> resultColumns(const std::vector<GridAxis>& axes);
+
 /// All combinations, first axis slowest. Throws InputError for more than 100000 in all.
 std::vector<std::vector<double>> gridPoints(const std::vector<GridAxis>& axes);
 

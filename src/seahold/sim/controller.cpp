@@ -13,12 +13,21 @@ servo::TwoHalfDMeasurement twoHalfDMeasurement(const geometry::PlanarMotionEstim
           .Z_ratio = est.Z_ratio};
 }
 
-Controller::Controller(const io::Scenario& sc) {
+namespace {
+
+const LawEntry& schemeLaw(const io::Scenario& sc) {
   const std::string name = io::toString(sc.control.scheme);
   const LawEntry* entry = laws().find(name);
   SEAHOLD_CHECK(entry != nullptr, "no control law is registered as " + name);
-  needs_ = entry->needs;
-  law_ = entry->make(sc);
+  return *entry;
+}
+
+}  // namespace
+
+Controller::Controller(const io::Scenario& sc) : Controller(sc, schemeLaw(sc)) {}
+
+Controller::Controller(const io::Scenario& sc, const LawEntry& law) : needs_(law.needs), law_(law.make(sc)) {
+  SEAHOLD_CHECK(law_ != nullptr, "the law " + law.name + " made no controller");
 }
 
 core::Result<ControlOutput> Controller::update(const LawInputs& in) {

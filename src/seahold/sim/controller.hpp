@@ -22,6 +22,8 @@ class Controller {
   /// Precondition: the scheme is registered (the scenario loader accepts only registered names;
   /// checked).
   explicit Controller(const io::Scenario& scenario);
+  /// The given law instead of the scenario's (its needs decide what the loop estimates).
+  Controller(const io::Scenario& scenario, const LawEntry& law);
   /// What the law takes from the loop.
   const LawNeeds& needs() const { return needs_; }
   /// One sample. Fails, with the reason, when no command can be computed (including a law

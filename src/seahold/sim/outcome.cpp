@@ -17,6 +17,7 @@ std::string toString(Status s) {
     case Status::Lost: return "lost";
     case Status::Diverged: return "diverged";
     case Status::Interrupted: return "interrupted";
+    case Status::Error: return "error";
   }
   return "?";
 }
@@ -179,7 +180,7 @@ Outcome OutcomeAccumulator::finish(const std::optional<StopEvent>& stop) const {
   };
 
   const double span = t_last_ - t_first_, window = criteria_.settle_window_s;
-  if (stop) {  // lost, diverged or interrupted: no settling, no steady state
+  if (stop) {  // lost, diverged, interrupted or error: no settling, no steady state
     o.status = stop->status;
     o.stop_reason = stop->reason;
   } else if (!finite_) {

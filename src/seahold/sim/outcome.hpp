@@ -13,13 +13,15 @@
 //               beyond the hold radius, or it was still drifting at the end.
 //  diverged     non-finite or unbounded state.
 //  interrupted  the user stopped the run (SIGINT / SIGTERM); excursion and features cover what ran.
+//  error        a control law supplied by the caller (RunOptions::law, e.g. a Python law) failed
+//               with an error; the stop reason carries its message.
 //
 // Settling time: the start of the final stretch in which the position stays within 1 cm (norm)
 // of its mean over the final window, counted only if that stretch lasts at least settle_dwell
 // (30 s by default); otherwise `never` (nullopt), so an in-band final sample alone never counts.
 // Held, oscillating and undecided runs report it and the steady-state error (the mean over the
 // window the stop reason names, minus the start); lost, diverged and interrupted runs report
-// neither (nullopt: `null` in summary.json, an empty cell in results.csv).
+// neither, nor do error runs (nullopt: `null` in summary.json, an empty cell in results.csv).
 #include <cstddef>
 #include <deque>
 #include <optional>
@@ -30,7 +32,7 @@
 
 namespace seahold::sim {
 
-enum class Status { Held, Oscillating, Undecided, Lost, Diverged, Interrupted };
+enum class Status { Held, Oscillating, Undecided, Lost, Diverged, Interrupted, Error };
 std::string toString(Status s);
 
 /// Why the loop stopped before its duration (nullopt: it ran to the end).

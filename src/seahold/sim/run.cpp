@@ -35,10 +35,20 @@ struct RunFolder {
   std::vector<double> row = std::vector<double>(timeseriesColumns().size());
   explicit RunFolder(const std::filesystem::path& dir)
       : timeseries(dir / "timeseries.csv", timeseriesColumns()),
-        features(dir / "features.csv", {"t_s", "id", "u_px", "v_px", "u_star_px", "v_star_px", "visible"}) {}
+        features(dir / "features.csv", featuresColumns()) {}
 };
 
 }  // namespace
+
+const std::vector<std::string>& featuresColumns() {
+  static const std::vector<std::string> names{"t_s", "id", "u_px", "v_px", "u_star_px", "v_star_px", "visible"};
+  return names;
+}
+
+std::array<double, 7> featuresValues(double t, const Correspondences& obs, std::size_t i) {
+  return {t, double(i), obs.pixel[i].x(), obs.pixel[i].y(), obs.pixel_star[i].x(), obs.pixel_star[i].y(),
+          double(obs.visible[i])};
+}
 
 Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -48,7 +58,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
 
   Plant plant(sc, *model);
   Sensor sensor(sc);
-  Controller controller(sc);
+  Controller controller = options.law ? Controller(sc, *options.law) : Controller(sc);
   geometry::PlanarMotionEstimator estimator({.robust = tracked || ctl.estimator == io::Estimator::Ransac,
                                              .decompose = controller.needs().decomposition()});
   Rng noise_rng = Rng::stream(sc.seed, "sensor-noise");
@@ -87,6 +97,15 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   bool have_previous = false, have_desired = false;
   HoldPolicy hold(ctl.Ts);  // the command of a period without a fresh measurement
   const Correspondences none;
+  // One law sample; a LawError (a caller's law that raised) stops the run with status error.
+  auto updateLaw = [&](const LawInputs& in) -> std::optional<core::Result<ControlOutput>> {
+    try {
+      return controller.update(in);
+    } catch (const LawError& e) {
+      stop = StopEvent{Status::Error, fmt::format("the control law failed at t = {:.1f} s: {}", t, e.what())};
+      return std::nullopt;
+    }
+  };
 
   for (long k = 0; !stop; ++k) {
     if (options.stop && options.stop->load()) {
@@ -128,9 +147,10 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     const Vec2 position_error = state.eta.head<2>() - sc.eta0.head<2>();
     std::optional<std::string> no_command;  // why the law gave no command
     if (!controller.needs().image()) {
-      auto cmd = controller.update({.obs = obs, .position_error_W = position_error, .velocity_W = plant.velocityW()});
-      if (cmd) control = *cmd;
-      else no_command = std::string(cmd.message());
+      const auto cmd =
+          updateLaw({.obs = obs, .position_error_W = position_error, .velocity_W = plant.velocityW()});
+      if (cmd && *cmd) control = **cmd;
+      else if (cmd) no_command = std::string(cmd->message());
       fresh = true;
     } else if (!fresh) {
       control = hold.held();
@@ -152,14 +172,14 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       if (!est) {
         stop = StopEvent{Status::Lost, fmt::format("homography estimation failed at t = {:.1f} s: {}", t, est.message())};
       } else {
-        auto cmd = controller.update({.obs = obs,
-                                      .est = &*est,
-                                      .position_error_W = position_error,
-                                      .velocity_W = plant.velocityW(),
-                                      .dstar_factor = af.dstar_factor});
-        if (!cmd) no_command = std::string(cmd.message());
-        if (cmd) {
-          control = *cmd;
+        const auto cmd = updateLaw({.obs = obs,
+                                    .est = &*est,
+                                    .position_error_W = position_error,
+                                    .velocity_W = plant.velocityW(),
+                                    .dstar_factor = af.dstar_factor});
+        if (cmd && !*cmd) no_command = std::string(cmd->message());
+        if (cmd && *cmd) {
+          control = **cmd;
           hold.fresh(control);
         }
       }
@@ -174,22 +194,19 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       options.on_period({.t_s = t, .fault = af.any, .fresh_measurement = fresh, .e = control.e,
                          .integral = control.integral, .U = U});
 
+    const TimeseriesRow row{.t_s = t,
+                            .eta = state.eta,
+                            .nu = state.nu,
+                            .U = U,
+                            .e = control.e,
+                            .n_features = obs.num_visible,
+                            .fault = af.any,
+                            .fresh_measurement = fresh};
+    if (options.on_row) options.on_row(row, obs);
     if (folder) {
-      timeseriesValues({.t_s = t,
-                        .eta = state.eta,
-                        .nu = state.nu,
-                        .U = U,
-                        .e = control.e,
-                        .n_features = obs.num_visible,
-                        .fault = af.any,
-                        .fresh_measurement = fresh},
-                       folder->row);
+      timeseriesValues(row, folder->row);
       folder->timeseries.row(folder->row);
-      for (std::size_t i = 0; i < obs.size(); ++i) {
-        const std::array<double, 7> f{t, double(i), obs.pixel[i].x(), obs.pixel[i].y(), obs.pixel_star[i].x(),
-                                      obs.pixel_star[i].y(), double(obs.visible[i])};
-        folder->features.row(f);
-      }
+      for (std::size_t i = 0; i < obs.size(); ++i) folder->features.row(featuresValues(t, obs, i));
       if (folder->video && seen) folder->video->add(sensor.images()->frame(), obs);
       if (t >= next_flush) {
         folder->timeseries.flush();

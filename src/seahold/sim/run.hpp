@@ -18,13 +18,18 @@
 // the next image. timeseries.csv records each period's `fault` (0/1) and
 // `fresh_measurement` (0/1). The identity test is skipped for ideal points quantised to whole
 // pixels, where a still vehicle legitimately sees the same pixels again.
+#include <array>
 #include <atomic>
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "seahold/io/scenario.hpp"
+#include "seahold/sim/laws/law.hpp"
 #include "seahold/sim/outcome.hpp"
+#include "seahold/sim/timeseries.hpp"
 
 namespace seahold::sim {
 
@@ -44,7 +49,19 @@ struct RunOptions {
   std::function<void(double t, double duration)> progress;  ///< called about once a simulated second
   Trajectory* trajectory_out = nullptr;          ///< receives the per-period pose history (else none is kept)
   std::function<void(const PeriodRecord&)> on_period;  ///< called once per control period
+  /// Called once per control period with its timeseries.csv row and the correspondences seen
+  /// (empty for a dropped frame), whether or not the run keeps a folder.
+  std::function<void(const TimeseriesRow&, const Correspondences&)> on_row;
+  /// A law to use instead of the one the scenario's control.scheme names (null: that one). A
+  /// LawError thrown by its update stops the run with status `error` and the message.
+  const LawEntry* law = nullptr;
 };
+
+/// The columns of features.csv: per period and target point, the time, the point's index, its
+/// pixel now and in the desired image, and whether it is visible (0/1).
+const std::vector<std::string>& featuresColumns();
+/// The features.csv row of point i of obs at time t, in the order of featuresColumns().
+std::array<double, 7> featuresValues(double t, const Correspondences& obs, std::size_t i);
 
 /// Runs the scenario to its duration or to its first stop event. Throws io::IoError when the run
 /// folder cannot be written; never returns NaN figures.

@@ -6,6 +6,7 @@
 // law_registry.cpp.
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,6 +47,13 @@ struct LawInputs {
   Vec2 velocity_W = Vec2::Zero();        ///< true horizontal velocity (W)
   /// The dstar fault's factor on the law's d* (2.5d, ibvs) or Z_g* (2d-cog).
   double dstar_factor = 1.0;
+};
+
+/// Thrown by a law when it cannot go on at all (a caller's law that raised): the loop stops the
+/// run with status `error` and this message (a law that merely has no command returns a failure).
+class LawError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 class ControlLaw {
