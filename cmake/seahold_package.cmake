@@ -25,8 +25,9 @@ install(FILES ${PROJECT_BINARY_DIR}/seaholdConfig.cmake ${PROJECT_BINARY_DIR}/se
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/seahold/data)
 
 # The package test: install this build into a temporary prefix, build examples/consumer against it
-# and run it.
-if(SEAHOLD_BUILD_TESTS AND TARGET seahold_experiments)
+# and run it. The sanitizer preset leaves it out (its libraries need the sanitizer's runtime).
+option(SEAHOLD_TEST_PACKAGE "Test the installed package with examples/consumer" ON)
+if(SEAHOLD_BUILD_TESTS AND SEAHOLD_TEST_PACKAGE AND TARGET seahold_experiments)
   add_test(NAME package_consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${PROJECT_BINARY_DIR}/package_test -DGENERATOR=${CMAKE_GENERATOR}

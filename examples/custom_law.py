@@ -11,7 +11,7 @@ import numpy as np  # noqa: E402
 
 import seahold  # noqa: E402
 
-scenario = seahold.load_scenario("ch7-gt-pid")  # surge/sway model, current (-0.2, -0.5) m/s
+scenario = seahold.load_scenario("ch7-gt-pid-unsaturated")  # surge/sway model, current (-0.2, -0.5) m/s
 Kp, Kd, Ki, Ts = scenario.Kp[:2], scenario.Kd[:2], scenario.Ki[:2], scenario.Ts
 integral = np.zeros(2)
 

@@ -5,7 +5,8 @@
 set(seahold_python_dir ${PROJECT_BINARY_DIR}/python/seahold)
 
 pybind11_add_module(seahold_python MODULE
-  src/module.cpp src/python_law.cpp src/run_bindings.cpp src/vision_bindings.cpp)
+  src/module.cpp src/python_law.cpp src/run_bindings.cpp src/vision_bindings.cpp
+  src/simulation_bindings.cpp)
 set_target_properties(seahold_python PROPERTIES OUTPUT_NAME _seahold LIBRARY_OUTPUT_DIRECTORY ${seahold_python_dir})
 target_link_libraries(seahold_python PRIVATE seahold::experiments seahold::sim seahold::io seahold::scene
                       seahold::tracking seahold::geometry fmt::fmt ${OpenCV_LIBS})
@@ -30,3 +31,9 @@ if(SEAHOLD_BUILD_TESTS)
       TIMEOUT 300)
   endforeach()
 endif()
+
+# `cmake --install` puts the package in P/lib/python3/dist-packages/seahold (Debian's layout:
+# importable with PYTHONPATH=P/lib/python3/dist-packages, or directly for P = /usr).
+set(SEAHOLD_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Install folder of the seahold Python package")
+install(TARGETS seahold_python LIBRARY DESTINATION ${SEAHOLD_PYTHON_INSTALL_DIR}/seahold)
+install(FILES ${seahold_python_sources} DESTINATION ${SEAHOLD_PYTHON_INSTALL_DIR}/seahold)

@@ -21,8 +21,10 @@ from ._seahold import (  # noqa: F401  (re-exported)
     Observation,
     Result,
     Scenario,
+    Simulation,
     homography,
     presets,
+    render,
     timeseries_columns,
     track,
     tsai,
@@ -30,8 +32,8 @@ from ._seahold import (  # noqa: F401  (re-exported)
 from . import _seahold
 
 __all__ = [
-    "InputError", "Observation", "Result", "Scenario", "homography", "load_scenario", "presets",
-    "run", "sweep", "timeseries_columns", "track", "tsai",
+    "InputError", "Observation", "Result", "Scenario", "Simulation", "homography", "load_scenario",
+    "presets", "render", "run", "sweep", "timeseries_columns", "track", "tsai",
 ]
 
 

@@ -39,6 +39,7 @@ void defineLaw(py::module_& m);
 void defineRun(py::module_& m);
 void defineSweep(py::module_& m);
 void defineVision(py::module_& m);
+void defineSimulation(py::module_& m);
 
 }  // namespace seahold::python
 

@@ -124,4 +124,5 @@ PYBIND11_MODULE(_seahold, m) {
   defineRun(m);
   defineSweep(m);
   defineVision(m);
+  defineSimulation(m);
 }

@@ -19,7 +19,7 @@ using Points = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 std::vector<Vec2> points(const Points& a, const char* name) {
   if (a.ndim() != 2 || a.shape(1) != 2)
-    throw InputError("", name, "shape " + py::str(py::cast(a).attr("shape")).cast<std::string>(), "an (N, 2) array");
+    throw InputError("", name, "shape " + py::str(a.attr("shape")).cast<std::string>(), "an (N, 2) array");
   std::vector<Vec2> p(static_cast<std::size_t>(a.shape(0)));
   for (std::size_t i = 0; i < p.size(); ++i) p[i] = {a.at(i, 0), a.at(i, 1)};
   return p;

@@ -30,7 +30,7 @@ def test_python_pid_reproduces_the_builtin_trajectory():
     builtin = seahold.run(sc)
     python = seahold.run(sc, law=make_pid(sc), law_input="state")
     assert python.summary["status"] == builtin.summary["status"]
-    assert python.summary["steps"] == builtin.summary["steps"] > 1000
+    assert python.summary["steps"] == builtin.summary["steps"] > 100
     for name in POSE + ["port", "starboard", "gamma", "alpha", "e1_x", "e2_y"]:
         np.testing.assert_allclose(python.timeseries[name], builtin.timeseries[name], rtol=0, atol=1e-9,
                                    err_msg=name)

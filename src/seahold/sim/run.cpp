@@ -140,6 +140,9 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       have_previous = true;
     }
     const Correspondences& obs = seen ? *seen : none;
+    if (options.on_sense)
+      options.on_sense({.t_s = t, .state = state, .obs = obs,
+                        .image = seen && sensor.images() ? &sensor.images()->frame() : nullptr});
 
     // Estimator and law; a failure stops the run with its reason. Without a fresh measurement
     // the law is not run and its last command is held.

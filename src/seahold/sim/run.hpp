@@ -27,9 +27,12 @@
 #include <vector>
 
 #include "seahold/io/scenario.hpp"
+#include <opencv2/core/mat.hpp>
+
 #include "seahold/sim/laws/law.hpp"
 #include "seahold/sim/outcome.hpp"
 #include "seahold/sim/timeseries.hpp"
+#include "seahold/vehicle/vehicle_model.hpp"
 
 namespace seahold::sim {
 
@@ -43,6 +46,14 @@ struct PeriodRecord {
   Vec4 U = Vec4::Zero();          ///< thrusters acting over the period
 };
 
+/// What the loop has sensed in one control period, before its law runs (RunOptions::on_sense).
+struct SensedPeriod {
+  double t_s = 0.0;
+  const vehicle::VehicleState& state;  ///< the true state at t_s
+  const Correspondences& obs;          ///< what the sensor gave (empty for a dropped frame)
+  const cv::Mat* image = nullptr;      ///< the rendered frame (CV_8UC1) of an images run, else null
+};
+
 struct RunOptions {
   std::optional<std::filesystem::path> out_dir;  ///< no folder: figures of merit only
   const std::atomic<bool>* stop = nullptr;       ///< set by a signal handler: stop cleanly
@@ -52,6 +63,8 @@ struct RunOptions {
   /// Called once per control period with its timeseries.csv row and the correspondences seen
   /// (empty for a dropped frame), whether or not the run keeps a folder.
   std::function<void(const TimeseriesRow&, const Correspondences&)> on_row;
+  /// Called once per control period after sensing, before the estimator and the law.
+  std::function<void(const SensedPeriod&)> on_sense;
   /// A law to use instead of the one the scenario's control.scheme names (null: that one). A
   /// LawError thrown by its update stops the run with status `error` and the message.
   const LawEntry* law = nullptr;
