@@ -87,6 +87,22 @@ class PythonLaw final : public sim::ControlLaw {
   template <int N>
   static Eigen::Matrix<double, N, 1> vector(const py::handle& h, const char* what) {
     Eigen::Matrix<double, N, 1> v;
+    // Fast path: a tuple or list of N Python numbers (no array made).
+    if ((PyTuple_Check(h.ptr()) || PyList_Check(h.ptr())) && PySequence_Fast_GET_SIZE(h.ptr()) == N) {
+      PyObject** items = PySequence_Fast_ITEMS(h.ptr());
+      bool all_numbers = true;
+      for (int k = 0; k < N && all_numbers; ++k) {
+        v[k] = PyFloat_AsDouble(items[k]);
+        if (v[k] == -1.0 && PyErr_Occurred()) {
+          PyErr_Clear();
+          all_numbers = false;
+        }
+      }
+      if (all_numbers) {
+        if (!v.allFinite()) throw sim::LawError(fmt::format("the law returned a non-finite value in {}", what));
+        return v;
+      }
+    }
     try {
       const py::array_t<double, py::array::c_style | py::array::forcecast> a =
           py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
