@@ -98,5 +98,40 @@ TEST(ClosedLoop, InterruptedRunSaysSoAndKeepsItsRows) {
   EXPECT_NE(ss.str().find("\"interrupted\""), std::string::npos);
 }
 
+// RunOptions::law replaces the scenario's law; a LawError from it ends the run with status error
+// and its message, after exactly the periods that ran; on_row and on_sense see every period.
+TEST(ClosedLoop, CallersLawThatFailsEndsTheRunWithStatusError) {
+  struct Failing final : ControlLaw {
+    int calls = 0;
+    core::Result<ControlOutput> update(const LawInputs&) override {
+      if (++calls == 3) throw LawError("no thrust table");
+      return ControlOutput{};
+    }
+  };
+  const LawEntry law{"failing", {.input = LawInput::DecomposedHomography},
+                     [](const io::Scenario&) { return std::make_unique<Failing>(); }};
+  RunOptions opt;
+  opt.law = &law;
+  int rows = 0, sensed = 0;
+  opt.on_row = [&](const TimeseriesRow& r, const Correspondences& obs) {
+    EXPECT_DOUBLE_EQ(r.t_s, 0.2 * rows);
+    EXPECT_EQ(r.n_features, obs.num_visible);
+    ++rows;
+  };
+  opt.on_sense = [&](const SensedPeriod& p) {
+    EXPECT_DOUBLE_EQ(p.t_s, 0.2 * sensed);
+    EXPECT_EQ(p.image, nullptr);  // ideal points: no image
+    ++sensed;
+  };
+  const Outcome o = runScenario(preset("ch6-run1"), opt);
+  EXPECT_EQ(o.status, Status::Error);
+  EXPECT_EQ(toString(o.status), "error");
+  EXPECT_NE(o.stop_reason.find("no thrust table"), std::string::npos) << o.stop_reason;
+  EXPECT_FALSE(o.settling_time_s.has_value());
+  EXPECT_EQ(o.steps, 3);
+  EXPECT_EQ(rows, 3);
+  EXPECT_EQ(sensed, 3);
+}
+
 }  // namespace
 }  // namespace seahold::sim
