@@ -41,7 +41,7 @@ struct RunFolder {
   std::vector<double> row = std::vector<double>(timeseriesColumns().size());
   explicit RunFolder(const std::filesystem::path& dir)
       : timeseries(dir / "timeseries.csv", timeseriesColumns()),
-        features(dir / "features.csv", {"t_s", "id", "u_px", "v_px", "u_star_px", "v_star_px", "visible"}) {}
+        features(dir / "features.csv", featuresColumns()) {}
 };
 
 /// The measurement of a period of tracked images, or why there is none.
@@ -134,6 +134,16 @@ ImageEstimate fromRelocalisation(const tracking::Relocalisation& loc, const Corr
 
 }  // namespace
 
+const std::vector<std::string>& featuresColumns() {
+  static const std::vector<std::string> names{"t_s", "id", "u_px", "v_px", "u_star_px", "v_star_px", "visible"};
+  return names;
+}
+
+std::array<double, 7> featuresValues(double t, const Correspondences& obs, std::size_t i) {
+  return {t, double(i), obs.pixel[i].x(), obs.pixel[i].y(), obs.pixel_star[i].x(), obs.pixel_star[i].y(),
+          double(obs.visible[i])};
+}
+
 Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   const auto model = io::loadScenarioVehicle(sc);
@@ -142,7 +152,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
 
   Plant plant(sc, *model);
   Sensor sensor(sc);
-  Controller controller(sc);
+  Controller controller = options.law ? Controller(sc, *options.law) : Controller(sc);
   geometry::PlanarMotionEstimator estimator({.robust = tracked || ctl.estimator == io::Estimator::Ransac,
                                              .decompose = controller.needs().decomposition()});
   Rng noise_rng = Rng::stream(sc.seed, "sensor-noise");
@@ -194,6 +204,15 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   long k_last = 0;
   int no_estimate_periods = 0, relocalisations = 0, features_reacquired = 0;
   const Correspondences none;
+  // One law sample; a LawError (a caller's law that raised) stops the run with status error.
+  auto updateLaw = [&](const LawInputs& in) -> std::optional<core::Result<ControlOutput>> {
+    try {
+      return controller.update(in);
+    } catch (const LawError& e) {
+      stop = StopEvent{Status::Error, fmt::format("the control law failed at t = {:.1f} s: {}", t, e.what())};
+      return std::nullopt;
+    }
+  };
 
   for (long k = 0; !stop; ++k) {
     if (options.stop && options.stop->load()) {
@@ -229,6 +248,9 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       have_previous = true;
     }
     const Correspondences& obs = seen ? *seen : none;
+    if (options.on_sense)
+      options.on_sense({.t_s = t, .state = state, .obs = obs,
+                        .image = seen && sensor.images() ? &sensor.images()->frame() : nullptr});
 
     // Estimator and law; a failure stops the run with its reason. Without a fresh measurement
     // the law is not run and its last command is held.
@@ -240,9 +262,10 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     bool relocalised = false;
     int reacquired = 0;
     if (!controller.needs().image()) {
-      auto cmd = controller.update({.obs = obs, .position_error_W = position_error, .velocity_W = plant.velocityW()});
-      if (cmd) control = *cmd;
-      else no_command = std::string(cmd.message());
+      const auto cmd =
+          updateLaw({.obs = obs, .position_error_W = position_error, .velocity_W = plant.velocityW()});
+      if (cmd && *cmd) control = **cmd;
+      else if (cmd) no_command = std::string(cmd->message());
       fresh = true;
     } else if (!fresh) {
       control = hold.held();
@@ -262,13 +285,17 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
         }
       }
       if (ie.est) {
-        auto cmd = controller.update({.obs = obs,
-                                      .est = &*ie.est,
-                                      .position_error_W = position_error,
-                                      .velocity_W = plant.velocityW(),
-                                      .dstar_factor = af.dstar_factor});
-        if (cmd) {
-          control = *cmd;
+        const auto cmd = updateLaw({.obs = obs,
+                                    .est = &*ie.est,
+                                    .position_error_W = position_error,
+                                    .velocity_W = plant.velocityW(),
+                                    .dstar_factor = af.dstar_factor});
+        if (controller.needs().decomposition())
+          wMc_estimated = poseFromEta(sc.eta0) * stationDisplacement(ie.est->motion, ctl.dstar);
+        if (!cmd) {
+          // The law raised (LawError): updateLaw recorded the stop.
+        } else if (*cmd) {
+          control = **cmd;
           hold.fresh(control);
         } else if (relocalised && obs.num_visible < 4) {
           // Relocalised, but the tracker could not restart its features: a law that needs them
@@ -278,7 +305,7 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
           ++no_estimate_periods;
           relocalised = false;
         } else {
-          no_command = std::string(cmd.message());
+          no_command = std::string(cmd->message());
         }
         H_last = ie.H_px;
         k_last = k;
@@ -309,16 +336,16 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       if (!est) {
         stop = StopEvent{Status::Lost, fmt::format("homography estimation failed at t = {:.1f} s: {}", t, est.message())};
       } else {
-        auto cmd = controller.update({.obs = obs,
-                                      .est = &*est,
-                                      .position_error_W = position_error,
-                                      .velocity_W = plant.velocityW(),
-                                      .dstar_factor = af.dstar_factor});
-        if (!cmd) no_command = std::string(cmd.message());
+        const auto cmd = updateLaw({.obs = obs,
+                                    .est = &*est,
+                                    .position_error_W = position_error,
+                                    .velocity_W = plant.velocityW(),
+                                    .dstar_factor = af.dstar_factor});
+        if (cmd && !*cmd) no_command = std::string(cmd->message());
         if (controller.needs().decomposition())
           wMc_estimated = poseFromEta(sc.eta0) * stationDisplacement(est->motion, ctl.dstar);
-        if (cmd) {
-          control = *cmd;
+        if (cmd && *cmd) {
+          control = **cmd;
           hold.fresh(control);
         }
       }
@@ -335,27 +362,24 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       options.on_period({.t_s = t, .fault = af.any, .fresh_measurement = fresh, .e = control.e,
                          .integral = control.integral, .U = U});
 
+    const TimeseriesRow row{.t_s = t,
+                            .eta = state.eta,
+                            .nu = state.nu,
+                            .U = U,
+                            .e = control.e,
+                            .n_features = obs.num_visible,
+                            .fault = af.any,
+                            .fresh_measurement = fresh,
+                            .current_W = current_W,
+                            .no_estimate = no_estimate != geometry::NoEstimateReason::None,
+                            .no_estimate_reason = static_cast<int>(no_estimate),
+                            .features_reacquired = reacquired,
+                            .relocalised = relocalised};
+    if (options.on_row) options.on_row(row, obs);
     if (folder) {
-      const TimeseriesRow row{.t_s = t,
-                              .eta = state.eta,
-                              .nu = state.nu,
-                              .U = U,
-                              .e = control.e,
-                              .n_features = obs.num_visible,
-                              .fault = af.any,
-                              .fresh_measurement = fresh,
-                              .current_W = current_W,
-                              .no_estimate = no_estimate != geometry::NoEstimateReason::None,
-                              .no_estimate_reason = static_cast<int>(no_estimate),
-                              .features_reacquired = reacquired,
-                              .relocalised = relocalised};
       timeseriesValues(row, folder->row);
       folder->timeseries.row(folder->row);
-      for (std::size_t i = 0; i < obs.size(); ++i) {
-        const std::array<double, 7> f{t, double(i), obs.pixel[i].x(), obs.pixel[i].y(), obs.pixel_star[i].x(),
-                                      obs.pixel_star[i].y(), double(obs.visible[i])};
-        folder->features.row(f);
-      }
+      for (std::size_t i = 0; i < obs.size(); ++i) folder->features.row(featuresValues(t, obs, i));
       if (folder->video && seen) folder->video->add(sensor.images()->frame(), obs);
       if (folder->mcap)
         folder->mcap->add({.row = &row, .obs = seen ? &obs : nullptr, .wMc_estimated = wMc_estimated,

@@ -19,13 +19,21 @@
 // the next image. timeseries.csv records each period's `fault` (0/1) and
 // `fresh_measurement` (0/1). The identity test is skipped for ideal points quantised to whole
 // pixels, where a still vehicle legitimately sees the same pixels again.
+#include <array>
 #include <atomic>
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "seahold/io/scenario.hpp"
+#include <opencv2/core/mat.hpp>
+
+#include "seahold/sim/laws/law.hpp"
 #include "seahold/sim/outcome.hpp"
+#include "seahold/sim/timeseries.hpp"
+#include "seahold/vehicle/vehicle_model.hpp"
 
 namespace seahold::sim {
 
@@ -39,6 +47,14 @@ struct PeriodRecord {
   Vec4 U = Vec4::Zero();          ///< thrusters acting over the period
 };
 
+/// What the loop has sensed in one control period, before its law runs (RunOptions::on_sense).
+struct SensedPeriod {
+  double t_s = 0.0;
+  const vehicle::VehicleState& state;  ///< the true state at t_s
+  const Correspondences& obs;          ///< what the sensor gave (empty for a dropped frame)
+  const cv::Mat* image = nullptr;      ///< the rendered frame (CV_8UC1) of an images run, else null
+};
+
 struct RunOptions {
   std::optional<std::filesystem::path> out_dir;  ///< no folder: figures of merit only
   const std::atomic<bool>* stop = nullptr;       ///< set by a signal handler: stop cleanly
@@ -46,7 +62,21 @@ struct RunOptions {
   Trajectory* trajectory_out = nullptr;          ///< receives the per-period pose history (else none is kept)
   std::function<void(const PeriodRecord&)> on_period;  ///< called once per control period
   bool mcap = false;  ///< also write run.mcap into out_dir (mcap_log.hpp)
+  /// Called once per control period with its timeseries.csv row and the correspondences seen
+  /// (empty for a dropped frame), whether or not the run keeps a folder.
+  std::function<void(const TimeseriesRow&, const Correspondences&)> on_row;
+  /// Called once per control period after sensing, before the estimator and the law.
+  std::function<void(const SensedPeriod&)> on_sense;
+  /// A law to use instead of the one the scenario's control.scheme names (null: that one). A
+  /// LawError thrown by its update stops the run with status `error` and the message.
+  const LawEntry* law = nullptr;
 };
+
+/// The columns of features.csv: per period and target point, the time, the point's index, its
+/// pixel now and in the desired image, and whether it is visible (0/1).
+const std::vector<std::string>& featuresColumns();
+/// The features.csv row of point i of obs at time t, in the order of featuresColumns().
+std::array<double, 7> featuresValues(double t, const Correspondences& obs, std::size_t i);
 
 /// Runs the scenario to its duration or to its first stop event. Throws io::IoError when the run
 /// folder cannot be written; never returns NaN figures.
