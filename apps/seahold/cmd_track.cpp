@@ -246,7 +246,7 @@ MotionRow estimateMotion(const tracking::Tracker& tracker, const camera::Intrins
   using geometry::NoEstimateReason;
   std::vector<Vec2> m_d, m_c, p_d, p_c;
   for (const auto& f : tracker.features()) {
-    if (!f.tracked()) continue;
+    if (!f.usable) continue;  // tracked, and this frame's fit passed its checks
     m_d.push_back(camera::normalisedFromPixel(K, f.first_px));
     m_c.push_back(camera::normalisedFromPixel(K, f.position_px));
     p_d.push_back(f.first_px);

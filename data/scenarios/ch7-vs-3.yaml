@@ -15,6 +15,8 @@ tracker:
   photometric: false         # the thesis's tracker: frame to frame, no normalisation, X84 on one frame
   reference: false
   x84_frames: 1
+  relocalise: false          # the thesis has neither relocalisation nor re-acquisition: a run that
+  reacquire: false           # loses its features stops
 image:
   bounded: true
 current: [-0.1, -0.2, 0.0]

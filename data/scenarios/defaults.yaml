@@ -38,8 +38,8 @@ tracker:                     # the feature tracker (sensor: images)
   photometric: true          # gain + offset per window (R4.6); false = the thesis's tracker
   reference: true            # register each feature against its first-frame window (no drift); false = frame to frame (the thesis)
   x84_frames: 3              # 1..1000 consecutive X84 outlier frames before a feature is dropped (1 = the thesis)
-  reacquire: false           # add features where coverage is thin when fewer than reacquire_below are tracked
-  reacquire_below: 10        # 1..tracker.features
+  reacquire: true            # add features where coverage is thin when fewer than reacquire_below are tracked
+  reacquire_below: 30        # 1..tracker.features
   relocalise: true           # tracking lost (< 4 features): SIFT/ORB matching of the frame against the desired image, RANSAC
   relocalise_method: sift    # sift | orb (tracking/relocaliser.hpp)
   # The homography quality gate (geometry/homography_quality.hpp): a refused homography is a

@@ -48,7 +48,7 @@ def test_image_is_the_rendered_frame():
     assert img.dtype == np.uint8 and img.ndim == 2 and img.shape[0] > 100 and img.shape[1] > 100
     assert img.std() > 5
     f = sim.features()
-    assert len(f) == 20
+    assert len(f) == 60  # tracker.features of the preset (defaults.yaml)
     assert (f >= 0).all() and (f[:, 0] < img.shape[1]).all() and (f[:, 1] < img.shape[0]).all()
     first = img.copy()
     sim.step()

@@ -28,7 +28,9 @@ TEST(NoEstimate, OccludedCameraIsHeldThroughAndRelocalised) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const io::Scenario sc = io::loadScenario(
-      {.preset = "ch7-vs-1", .sets = {"duration=40", "faults=[{type: occluder, start: 10, duration: 4, severity: 0.9}]"}});
+      {.preset = "ch7-vs-1",
+       .sets = {"duration=40", "tracker.relocalise=true", "tracker.reacquire=true", "tracker.reacquire_below=10",
+                "faults=[{type: occluder, start: 10, duration: 4, severity: 0.9}]"}});  // the thesis preset has neither
   const Outcome o = runScenario(sc, {.out_dir = dir});
   EXPECT_EQ(o.stop_reason.find("fewer than 4 features"), std::string::npos) << o.stop_reason;
   EXPECT_TRUE(o.status != Status::Lost && o.status != Status::Diverged) << o.stop_reason;

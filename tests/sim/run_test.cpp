@@ -72,8 +72,10 @@ TEST(ClosedLoop, SameSeedGivesIdenticalFiles) {
   const std::string ta = slurp(a / "timeseries.csv");
   EXPECT_GT(ta.size(), 1000u);
   const std::string header = ta.substr(0, ta.find('\n'));
-  EXPECT_TRUE(header.ends_with(",n_features,fault,fresh_measurement,no_estimate,no_estimate_reason,features_reacquired,relocalised")) << header;
-  EXPECT_NE(ta.find(",0,1,0,0,0,0\n"), std::string::npos);  // no fault, a fresh measurement every period, no refusal
+  EXPECT_TRUE(header.ends_with(",n_features,fault,fresh_measurement,no_estimate,no_estimate_reason,features_reacquired,"
+                               "relocalised,current_x_mps,current_y_mps,current_z_mps")) << header;
+  // No fault, a fresh measurement every period, no refusal; run 2's current (-0.6, -0.2, -0.2).
+  EXPECT_NE(ta.find(",0,1,0,0,0,0,-0.6,-0.2,-0.2\n"), std::string::npos);
   EXPECT_EQ(ta, slurp(b / "timeseries.csv"));
   EXPECT_TRUE(fs::exists(a / "summary.json"));
   EXPECT_TRUE(fs::exists(a / "scenario.yaml"));

@@ -27,7 +27,7 @@ struct PresetPlan {
 };
 
 constexpr PresetPlan kPresets[] = {
-    {"ch7-vs-1", "the emulated rig, 2-D law (7.6)", 300.0},
+    {"ch7-vs-1-seahold", "the emulated rig, 2-D law (7.6), seahold's perception", 300.0},
     {"angus-2.5d-images", "ANGUS 003, 6 d.o.f., 2 1/2 D law (6.26)", 200.0},
 };
 

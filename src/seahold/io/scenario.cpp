@@ -176,7 +176,7 @@ Scenario loadScenario(const ScenarioRequest& request) {
   tk.x84_frames = static_cast<int>(r.integer("tracker.x84_frames", 1, 1000));
   tk.reacquire = r.boolean("tracker.reacquire");
   tk.reacquire_below = static_cast<int>(r.integer("tracker.reacquire_below", 1, 1000));
-  if (tk.reacquire_below > tk.features)
+  if (tk.reacquire && tk.reacquire_below > tk.features)
     r.fail("tracker.reacquire_below", std::to_string(tk.reacquire_below),
            "at most tracker.features (" + std::to_string(tk.features) + ")");
   tk.relocalise = r.boolean("tracker.relocalise");

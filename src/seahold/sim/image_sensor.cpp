@@ -72,9 +72,16 @@ const Correspondences& ImageSensor::observe(const Pose& wMc, double t_s, Rng& rn
   if (!tracker_.started()) {
     tracker_.start(frame_);
     if (relocaliser_) relocaliser_->setReference(frame_);
+  } else if (frame_.size() == last_tracked_.size() && cv::norm(frame_, last_tracked_, cv::NORM_INF) == 0.0) {
+    // A frame identical to the last one, to the bit (a frozen camera: a live sensor's noise never
+    // repeats): no new measurement, so the correspondences are the last ones again and the loop
+    // treats the period as one without a fresh image. Tracking it again would refine the fits
+    // and pass a stale image off as a new measurement.
+    return obs_;
   } else {
     tracker_.track(frame_);
   }
+  frame_.copyTo(last_tracked_);
   fillCorrespondences();
   return obs_;
 }
@@ -94,7 +101,7 @@ void ImageSensor::fillCorrespondences() {
     obs_.m_star[i] = camera::normalisedFromPixel(K, f.first_px);
     obs_.pixel[i] = f.position_px;
     obs_.m[i] = camera::normalisedFromPixel(K, f.position_px);
-    obs_.visible[i] = f.tracked() ? 1 : 0;
+    obs_.visible[i] = f.usable ? 1 : 0;  // tracked, and this frame's fit passed its checks
     obs_.num_visible += obs_.visible[i];
   }
 }

@@ -40,7 +40,8 @@ class ImageSensor {
   /// Builds the seabed texture (about 0.5 s for the procedural ones).
   explicit ImageSensor(const ImageSensorOptions& options);
   /// Renders the frame at wMc (time t_s moves marine snow), applies the frame faults, and tracks
-  /// it. A frozen camera gives the previous frame again (it is tracked again).
+  /// it. A frozen camera gives the previous frame again: a frame identical to the last one is not
+  /// tracked again, and the last correspondences are returned (no fresh measurement).
   const Correspondences& observe(const Pose& wMc, double t_s, Rng& rng, const FrameFaults& faults = {});
   const cv::Mat& frame() const { return frame_; }
   const std::vector<tracking::Feature>& features() const { return tracker_.features(); }
@@ -71,6 +72,7 @@ class ImageSensor {
   tracking::Tracker tracker_;
   std::unique_ptr<tracking::Relocaliser> relocaliser_;  ///< its reference is the first frame
   cv::Mat frame_;
+  cv::Mat last_tracked_;  ///< the frame last tracked: an identical one is not tracked again
   Correspondences obs_;
 };
 

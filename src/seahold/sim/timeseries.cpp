@@ -27,12 +27,12 @@ const std::vector<std::pair<std::string, Getter>>& columns() {
     c.emplace_back("n_features", [](const TimeseriesRow& r) { return double(r.n_features); });
     c.emplace_back("fault", [](const TimeseriesRow& r) { return r.fault ? 1.0 : 0.0; });
     c.emplace_back("fresh_measurement", [](const TimeseriesRow& r) { return r.fresh_measurement ? 1.0 : 0.0; });
-    const char* current[] = {"current_x_mps", "current_y_mps", "current_z_mps"};
-    for (int i = 0; i < 3; ++i) c.emplace_back(current[i], [i](const TimeseriesRow& r) { return r.current_W[i]; });
     c.emplace_back("no_estimate", [](const TimeseriesRow& r) { return r.no_estimate ? 1.0 : 0.0; });
     c.emplace_back("no_estimate_reason", [](const TimeseriesRow& r) { return double(r.no_estimate_reason); });
     c.emplace_back("features_reacquired", [](const TimeseriesRow& r) { return double(r.features_reacquired); });
     c.emplace_back("relocalised", [](const TimeseriesRow& r) { return r.relocalised ? 1.0 : 0.0; });
+    const char* current[] = {"current_x_mps", "current_y_mps", "current_z_mps"};
+    for (int i = 0; i < 3; ++i) c.emplace_back(current[i], [i](const TimeseriesRow& r) { return r.current_W[i]; });
     return c;
   }();
   return table;

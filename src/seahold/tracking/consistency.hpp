@@ -61,6 +61,9 @@ struct AffineFitResult {
   int iterations = 0;
   bool inside = true;     ///< false if the warped window left the current frame
   bool converged = false;
+  /// False when the warped current window's grey-level s.d. is below a fifth of the template's:
+  /// the texture is gone there (a flat or occluded frame); the fit means nothing.
+  bool textured = true;
 };
 
 /// Translational registration against the reference window warped by the current A (kept

@@ -129,6 +129,7 @@ const FrameSummary& Tracker::start(const cv::Mat& first) {
     f.id = static_cast<int>(i);
     f.first_px = f.position_px = selected[i].position_px;
     f.min_eigen = selected[i].min_eigen;
+    f.usable = true;
     features_.push_back(f);
     if (templates) makeAffineTemplate(first, f.first_px, options_.window, templates_[i]);
   }
@@ -146,7 +147,7 @@ const FrameSummary& Tracker::start(const cv::Mat& first) {
 AffineFitResult Tracker::registerToReference(const cv::Mat& current, AffineTemplate& t, Feature& f) {
   const Eigen::Matrix2d A0 = t.A;
   const AffineFitResult translational = fitTranslation(current, t, translation_options_);
-  if (!translational.inside) return translational;
+  if (!translational.inside || !translational.textured) return translational;
   const Vec2 d_t = t.d;
   const AffineFitResult affine = fitAffine(current, t, affine_options_);
   const double rt2 = translational.residual * translational.residual;
@@ -197,6 +198,10 @@ const FrameSummary& Tracker::track(const cv::Mat& frame) {
         lose(f, LossReason::left_image);  // the window at the translational estimate left the image
         continue;
       }
+      if (!fit.textured) {
+        lose(f, LossReason::low_texture);  // the current window lost its texture (flat, occluded)
+        continue;
+      }
       f.converged = fit.converged;
       f.residual = fit.residual;
       if (!fit.converged) {
@@ -243,6 +248,8 @@ const FrameSummary& Tracker::track(const cv::Mat& frame) {
     for (const int i : monitored_) features_[static_cast<std::size_t>(i)].outlier_frames = 0;
   }
 
+  const bool checked = options_.reference_registration || options_.x84;
+  for (Feature& f : features_) f.usable = f.tracked() && (!checked || (f.converged && f.outlier_frames == 0));
   summary_.n_tracked = countTracked();
   prev_.swap(cur_);
   return summary_;
@@ -304,6 +311,7 @@ int Tracker::reacquire(const cv::Mat& frame, const Mat3& H_cur_ref) {
     f.min_eigen = c.min_eigen;
     f.residual = fit.residual;
     f.converged = true;
+    f.usable = true;
     f.reacquired = true;
     f.reacquired_frame = summary_.frame;
     // Reuse the slot of a feature lost in an earlier frame (this frame's losses stay visible).
@@ -372,6 +380,8 @@ bool Tracker::relocate(const cv::Mat& frame, const Mat3& H_cur_ref) {
       f.position_px = w.d;
       f.residual = w.residual;
       f.converged = true;
+      f.usable = true;
+    f.usable = true;
       f.outlier_frames = 0;
     } else if (f.tracked()) {
       lose(f, LossReason::not_relocated);
