@@ -1,6 +1,7 @@
 // seahold track INPUT --out DIR [--features N] [--selection-block B] [--min-distance D] [--grid G]
 //                              [--window W] [--levels L] [--x84 on|off] [--camera FILE]
-//                              [--photometric] [--relocalise on|off] [--relocalise-method sift|orb]
+//                              [--photometric on|off] [--reference on|off] [--relocalise on|off]
+//                              [--relocalise-method sift|orb] [--reacquire-below N]
 // Runs the chapter 5 tracker and the homography estimation on real footage: a video file or a
 // folder of images (any format OpenCV reads). Writes, each atomically (temporary name, then
 // rename):
@@ -59,19 +60,20 @@ namespace fs = std::filesystem;
 struct TrackArgs {
   std::string input;
   std::string out;
-  // Selection defaults as tracker.* in data/scenarios/defaults.yaml (measured, bench_tracker).
-  int features = 60;
-  int selection_block = 5;
-  double min_distance = 10.0;
-  int grid = 4;
-  int window = 21;
-  int levels = tracking::TrackerOptions{}.levels;  // 3: the tracker's default
+  // The defaults of tracking::recommendedTrackerOptions() (= tracker.* in data/scenarios/defaults.yaml).
+  int features = tracking::recommendedTrackerOptions().max_features;
+  int selection_block = tracking::recommendedTrackerOptions().selection_block;
+  double min_distance = tracking::recommendedTrackerOptions().min_distance;
+  int grid = tracking::recommendedTrackerOptions().grid;
+  int window = tracking::recommendedTrackerOptions().window;
+  int levels = tracking::recommendedTrackerOptions().levels;
   std::string x84 = "on";
+  std::string photometric = "on";
+  std::string reference = "on";
   std::string camera_file;
-  bool photometric = false;
   double max_mpixel = 64.0;  ///< larger frames are refused from their headers
   std::string relocalise = "on";
-  int reacquire_below = 0;  ///< > 0: re-acquire features when fewer are tracked
+  int reacquire_below = tracking::recommendedTrackerOptions().reacquire_below;  ///< 0: no re-acquisition
   std::string relocalise_method = "sift";
 };
 
@@ -295,15 +297,19 @@ void trackCommand(const TrackArgs& a) {
   if (a.relocalise != "on" && a.relocalise != "off") throw InputError("command line", "--relocalise", a.relocalise, "on or off");
   if (!tracking::descriptorMethodFromString(a.relocalise_method))
     throw InputError("command line", "--relocalise-method", a.relocalise_method, "sift or orb");
-  const tracking::TrackerOptions options{.max_features = a.features,
-                                         .window = a.window,
-                                         .levels = a.levels,
-                                         .selection_block = a.selection_block,
-                                         .min_distance = a.min_distance,
-                                         .grid = a.grid,
-                                         .x84 = a.x84 == "on",
-                                         .photometric_normalisation = a.photometric,
-                                         .reacquire_below = a.reacquire_below};
+  for (const auto& [flag, value] : {std::pair{"--photometric", &a.photometric}, {"--reference", &a.reference}})
+    if (*value != "on" && *value != "off") throw InputError("command line", flag, *value, "on or off");
+  tracking::TrackerOptions options = tracking::recommendedTrackerOptions();
+  options.max_features = a.features;
+  options.window = a.window;
+  options.levels = a.levels;
+  options.selection_block = a.selection_block;
+  options.min_distance = a.min_distance;
+  options.grid = a.grid;
+  options.x84 = a.x84 == "on";
+  options.photometric_normalisation = a.photometric == "on";
+  options.reference_registration = a.reference == "on";
+  options.reacquire_below = a.reacquire_below;
   if (const auto problem = options.validate()) throw InputError("command line", "tracker options", "", *problem);
   const camera::Intrinsics K = loadCamera(a.camera_file);
   if (!(a.max_mpixel > 0 && a.max_mpixel <= 1024))
@@ -471,7 +477,11 @@ void registerTrackCommand(CLI::App& app) {
   cmd->add_option("--levels", args->levels, "pyramid levels, 1 = single resolution (R4.5)")->capture_default_str();
   cmd->add_option("--x84", args->x84, "affine consistency monitor with X84: on|off (R4.3)")->capture_default_str();
   cmd->add_option("--camera", args->camera_file, "camera YAML: alpha_x, alpha_y, skew, x0, y0, width, height (default table 5.1)");
-  cmd->add_flag("--photometric", args->photometric, "photometric normalisation per window (R4.6)");
+  cmd->add_option("--photometric", args->photometric, "photometric normalisation per window (R4.6): on|off")
+      ->capture_default_str();
+  cmd->add_option("--reference", args->reference,
+                  "register each feature against its first-frame window (no drift): on|off; off = frame to frame")
+      ->capture_default_str();
   cmd->add_option("--relocalise", args->relocalise,
                   "when tracking is lost, match SIFT/ORB descriptors against the first frame: on|off")
       ->capture_default_str();

@@ -1,4 +1,5 @@
 #include "seahold/sim/image_sensor.hpp"
+#include "seahold/io/scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -99,6 +100,24 @@ TEST(ImageSensor, AFrozenCameraRepeatsItsLastFrame) {
   double mean_du = 0.0;
   for (std::size_t i = 0; i < moved.size(); ++i) mean_du += (moved.pixel[i] - moved.pixel_star[i]).x() / moved.size();
   EXPECT_NEAR(mean_du, -801.6 * 5e-3 / 1.1, 0.05);
+}
+
+TEST(ImageSensor, TheScenarioDefaultsAreTheRecommendedTracker) {
+  // data/scenarios/defaults.yaml's tracker section and tracking::recommendedTrackerOptions() (the
+  // defaults of `seahold track` and of the tracker study) are the same perception.
+  const io::TrackerConfig t = io::loadScenario({}).tracker;
+  const tracking::TrackerOptions r = tracking::recommendedTrackerOptions();
+  EXPECT_EQ(t.features, r.max_features);
+  EXPECT_EQ(t.window, r.window);
+  EXPECT_EQ(t.levels, r.levels);
+  EXPECT_EQ(t.selection_block, r.selection_block);
+  EXPECT_EQ(t.min_distance, r.min_distance);
+  EXPECT_EQ(t.grid, r.grid);
+  EXPECT_EQ(t.photometric, r.photometric_normalisation);
+  EXPECT_EQ(t.reference, r.reference_registration);
+  EXPECT_EQ(t.x84_frames, r.x84_frames);
+  EXPECT_TRUE(t.reacquire);
+  EXPECT_EQ(t.reacquire_below, r.reacquire_below);
 }
 
 }  // namespace

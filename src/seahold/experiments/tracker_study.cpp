@@ -164,15 +164,20 @@ std::string markdown(const std::vector<TrackerStudyRow>& rows, const std::vector
 
 }  // namespace
 
-tracking::TrackerOptions trackDefaults() { return tracking::TrackerOptions{}; }
+tracking::TrackerOptions trackDefaults() { return tracking::recommendedTrackerOptions(); }
 
 tracking::TrackerOptions thesisTrackerOptions() {
   tracking::TrackerOptions t;
   t.max_features = 20;
   t.window = 21;
+  t.selection_block = 0;  // G scored over the window (R4.1)
+  t.grid = 0;
   t.levels = 1;
   t.x84 = true;
+  t.x84_frames = 1;
   t.photometric_normalisation = false;
+  t.reference_registration = false;  // frame to frame (R4.2)
+  t.reacquire_below = 0;
   return t;
 }
 

@@ -44,8 +44,8 @@ struct Feature {
   double residual = 0.0;             ///< affine residual vs the first frame over window contrast (consistency.hpp); 0 if not monitored
   int iterations = 0;                ///< iterations of (5.7) at the finest level in the latest frame
   bool converged = false;            ///< the latest registration against the reference window converged
-  /// Tracked, and this frame's registration (or affine monitor) converged and was no X84
-  /// outlier: a correspondence the homography may use. Without either check, tracked().
+  /// Tracked, not an X84 outlier this frame, and (with reference registration) this frame's fit
+  /// converged: a correspondence the homography may use.
   bool usable = false;
   bool affine_position = false;      ///< the latest position is the affine fit's (else the translational one's)
   int outlier_frames = 0;            ///< consecutive frames judged an X84 outlier or not converged

@@ -33,6 +33,19 @@ Eigen::Matrix2d jacobian(const Mat3& H, const Vec2& x) {
 
 }  // namespace
 
+TrackerOptions recommendedTrackerOptions() {
+  TrackerOptions o;
+  o.max_features = 60;
+  o.selection_block = 5;
+  o.grid = 4;
+  o.levels = 3;
+  o.photometric_normalisation = true;
+  o.reference_registration = true;
+  o.x84_frames = 3;
+  o.reacquire_below = 30;
+  return o;
+}
+
 std::optional<std::string> TrackerOptions::validate() const {
   if (auto p = selection().validate()) return p;
   if (auto p = klt().validate()) return p;
@@ -248,8 +261,10 @@ const FrameSummary& Tracker::track(const cv::Mat& frame) {
     for (const int i : monitored_) features_[static_cast<std::size_t>(i)].outlier_frames = 0;
   }
 
-  const bool checked = options_.reference_registration || options_.x84;
-  for (Feature& f : features_) f.usable = f.tracked() && (!checked || (f.converged && f.outlier_frames == 0));
+  // The reference registration's fit must have converged this frame; the thesis's monitor (a
+  // few warm-started iterations a frame) only judges, so its convergence is not required.
+  for (Feature& f : features_)
+    f.usable = f.tracked() && f.outlier_frames == 0 && (!options_.reference_registration || f.converged);
   summary_.n_tracked = countTracked();
   prev_.swap(cur_);
   return summary_;

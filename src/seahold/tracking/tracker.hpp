@@ -75,6 +75,14 @@ struct TrackerOptions {
   AffineFitOptions affine() const;
 };
 
+/// seahold's perception as `seahold track` and data/scenarios/defaults.yaml configure it (the
+/// selection measured with bench_tracker, the rest with the tracker study): 60 features scored
+/// on a 5 px block, at most 4 per cell of a 4 x 4 grid, 3 pyramid levels, photometric
+/// normalisation, registration against the reference windows, X84 over 3 frames, re-acquisition
+/// below 30 features. TrackerOptions{} keeps the thesis's selection (20 features scored over
+/// the window) for the chapter 5 experiments.
+TrackerOptions recommendedTrackerOptions();
+
 struct FrameSummary {
   int frame = 0;           ///< 0 for the first frame
   int n_tracked = 0;       ///< features still tracked after this frame

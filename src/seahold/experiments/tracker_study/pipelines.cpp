@@ -27,7 +27,7 @@ class SeaholdPipeline final : public PerceptionPipeline {
     m_d_.clear();
     m_c_.clear();
     for (const auto& f : tracker_.features()) {
-      if (!f.tracked()) continue;
+      if (!f.usable) continue;  // as `seahold track`: tracked, and this frame's fit passed its checks
       m_d_.push_back(camera::normalisedFromPixel(K_, f.first_px));
       m_c_.push_back(camera::normalisedFromPixel(K_, f.position_px));
     }
@@ -42,6 +42,7 @@ class SeaholdPipeline final : public PerceptionPipeline {
     }
     Mat3 H = K_.A() * fit->H * K_.Ainv();
     e.H = H / H(2, 2);
+    tracker_.reacquire(frame, *e.H);  // as `seahold track`: where coverage is thin, through the estimate
     return e;
   }
 

@@ -1,6 +1,8 @@
 #pragma once
-// The two perception pipelines of the tracker study, frame by frame: seahold's (the tracker and
-// the robust homography of `seahold track`) and the one a user would write with OpenCV at the
+// The two perception pipelines of the tracker study, frame by frame: seahold's (the tracker, the
+// robust homography on its usable features and re-acquisition through it, as `seahold track`
+// does; without track's quality gate and relocaliser, which only refuse or restart) and the one
+// a user would write with OpenCV at the
 // same feature count: cv::goodFeaturesToTrack (quality 0.01, min distance 10 px, block 3) in
 // frame 0, cv::calcOpticalFlowPyrLK frame to frame (21 x 21 window, 3 levels, features with
 // status 0 dropped) and cv::findHomography (RANSAC, 2 px) from the frame-0 positions.
