@@ -78,9 +78,9 @@ TEST(ReferenceRegistration, LampDimmingByFortyPercentKeepsTheFeatures) {
       if (f.tracked()) continue;
       ++lost;
       std::printf("  lost %d %s @%d at (%.1f, %.1f) residual %.3f\n", f.id, std::string(toString(f.reason)).c_str(), f.lost_frame, f.position_px.x(), f.position_px.y(), f.residual);
-      // A window whose translational position is well inside the image did not leave it.
+      // A feature more than a window from every border (mid-frame) did not leave the image.
       if (f.reason == LossReason::left_image) {
-        const double h = tracker.options().window / 2 + 2;
+        const double h = tracker.options().window;
         const Vec2& p = f.position_px;
         EXPECT_TRUE(p.x() < h || p.y() < h || p.x() > kSize.width - 1 - h || p.y() > kSize.height - 1 - h)
             << "feature " << f.id << " labelled left_image at (" << p.x() << ", " << p.y() << ") in mode " << mode;

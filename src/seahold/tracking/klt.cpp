@@ -1,5 +1,6 @@
 #include "seahold/tracking/klt.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -145,9 +146,11 @@ KltResult KltTracker::track(const Pyramid& prev, const Pyramid& cur, const Vec2&
       if (patchInside(J, jx, jy, w, w)) {
         samplePatch(J, jx, jy, w, w, j_.data());
       } else if (finest) {
-        // Leaving the image within half a window of where this level started is the feature
-        // leaving; wandering out from further inside is the iterations diverging.
-        result.reason = (q - q_start).norm() <= 0.5 * w ? LossReason::left_image : LossReason::diverged;
+        // Leaving the image within half a window of where this level started, or from a previous
+        // position within a window of the border, is the feature leaving; wandering out from
+        // further inside is the iterations diverging.
+        const double border = std::min({prev_px.x(), prev_px.y(), J.cols - 1 - prev_px.x(), J.rows - 1 - prev_px.y()});
+        result.reason = (q - q_start).norm() <= 0.5 * w || border <= w ? LossReason::left_image : LossReason::diverged;
         result.position_px = q;
         return result;
       } else {

@@ -1,5 +1,6 @@
 #include "seahold/tracking/tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/LU>
@@ -230,11 +231,14 @@ const FrameSummary& Tracker::track(const cv::Mat& frame) {
       f.converged = fit.converged;
       if (!fit.inside) {
         // The translational window is inside (the KLT step just tracked it there): only the
-        // monitor's warp, which carries its deformation over frames, left the image. Its fit
-        // diverged (e.g. under a lamp change without normalisation); the feature did not leave.
+        // monitor's warp, which carries its deformation over frames, left the image. Within a
+        // window of the border that is the feature leaving; further inside its fit diverged
+        // (e.g. under a lamp change without normalisation) and the feature did not leave.
         t.A = A0;
         t.d = f.position_px;
-        lose(f, LossReason::diverged);
+        const Vec2& p = f.position_px;
+        const double border = std::min({p.x(), p.y(), J.cols - 1 - p.x(), J.rows - 1 - p.y()});
+        lose(f, border <= options_.window ? LossReason::left_image : LossReason::diverged);
         continue;
       }
       f.residual = fit.residual;
