@@ -351,7 +351,7 @@ void trackCommand(const TrackArgs& a) {
   Rng rng = Rng::stream(0, "track-homography");
   geometry::PlanarMotionEstimator estimator({.robust = true, .n_star = Vec3::UnitZ()});
   // The gate's motion test: KLT converges from about half a window per pyramid level (R4.5).
-  const geometry::HomographyQualityOptions gate{.basin_px = 0.5 * a.window * std::pow(2.0, a.levels - 1)};
+  const geometry::HomographyQualityOptions gate{.basin_px = a.window * std::pow(2.0, a.levels - 1)};
   std::optional<tracking::Relocaliser> relocaliser;
   if (a.relocalise == "on") {
     relocaliser.emplace(tracking::RelocaliserOptions{.method = *tracking::descriptorMethodFromString(a.relocalise_method)});

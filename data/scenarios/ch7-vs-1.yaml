@@ -17,6 +17,7 @@ tracker:
   x84_frames: 1
   relocalise: false          # the thesis has neither relocalisation nor re-acquisition: a run that
   reacquire: false           # loses its features stops
+  min_inliers: 4             # the thesis's minimum of four correspondences (R5.4)
 image:
   bounded: true
 current: [-0.1, -0.1, 0.0]

@@ -194,12 +194,13 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   environment::Current current(sc.current, Rng::stream(sc.seed, "current"));
   long saturated_periods = 0, periods = 0;
   // The homography quality gate of tracked images; its motion test allows the tracker's basin,
-  // about half a window per pyramid level (R4.5), per period since the last estimate.
+  // about a window at the finest level, doubled per pyramid level (R4.5), per period since the
+  // last estimate.
   const geometry::HomographyQualityOptions gate{
       .min_inliers = sc.tracker.min_inliers,
       .min_hull_fraction = sc.tracker.min_hull_fraction,
       .max_condition = sc.tracker.max_condition,
-      .basin_px = 0.5 * sc.tracker.window * std::pow(2.0, sc.tracker.levels - 1)};
+      .basin_px = sc.tracker.window * std::pow(2.0, sc.tracker.levels - 1)};
   std::optional<Mat3> H_last = Mat3::Identity();  // the last accepted pixel homography (the first frame's)
   long k_last = 0;
   int no_estimate_periods = 0, relocalisations = 0, features_reacquired = 0;

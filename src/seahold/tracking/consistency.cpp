@@ -131,7 +131,7 @@ AffineFitResult fitWarp(const cv::Mat& current, AffineTemplate& tmpl, const Affi
     double gain = 1.0, offset = 0.0;
     const double mean_j = sj / n;
     const double sd_j = std::sqrt(std::max(0.0, sj2 / n - mean_j * mean_j));
-    if (sd_j < 0.2 * tmpl.sd) {
+    if (options.require_texture && sd_j < 0.2 * tmpl.sd) {
       result.textured = false;
       return result;
     }

@@ -53,6 +53,10 @@ struct AffineFitOptions {
   int max_iterations = 10;
   double epsilon = 0.01;  ///< stop when the largest change of the window's corners is below this, px
   bool photometric_normalisation = false;
+  /// Stop, with textured = false, when the warped current window's grey-level s.d. falls below
+  /// a fifth of the template's (the registration against the reference windows; the thesis's
+  /// monitor, which only judges, does not ask).
+  bool require_texture = false;
 };
 
 struct AffineFitResult {
@@ -61,8 +65,8 @@ struct AffineFitResult {
   int iterations = 0;
   bool inside = true;     ///< false if the warped window left the current frame
   bool converged = false;
-  /// False when the warped current window's grey-level s.d. is below a fifth of the template's:
-  /// the texture is gone there (a flat or occluded frame); the fit means nothing.
+  /// False (with require_texture) when the warped current window's grey-level s.d. is below a
+  /// fifth of the template's: the texture is gone there (a flat or occluded frame).
   bool textured = true;
 };
 

@@ -103,11 +103,13 @@ Tracker::Tracker(const TrackerOptions& options) : options_(validated(options)), 
   translation_options_ = {.window = options_.window,
                           .max_iterations = options_.reference_max_iterations,
                           .epsilon = options_.epsilon_px,
-                          .photometric_normalisation = options_.photometric_normalisation};
+                          .photometric_normalisation = options_.photometric_normalisation,
+                          .require_texture = true};
   affine_options_ = {.window = options_.window,
                      .max_iterations = options_.reference_max_iterations,
                      .epsilon = options_.affine_epsilon_px,
-                     .photometric_normalisation = options_.photometric_normalisation};
+                     .photometric_normalisation = options_.photometric_normalisation,
+                     .require_texture = true};
 }
 
 void Tracker::lose(Feature& f, LossReason reason) {
