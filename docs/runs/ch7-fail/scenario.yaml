@@ -2,6 +2,8 @@ name: ch7-fail
 description: "Ch. 7 failure case (7.3.3): current (0, -0.2) m/s against a proportional-only sway loop too weak to hold the view"
 preset: ch7-vs-1
 vehicle: angus003-reduced
+sign_velocity: ~
+sign_smoothing_mps: ~
 camera: table5.1
 plant: rig
 rig:
@@ -24,8 +26,20 @@ tracker:
   features: 20
   window: 13
   levels: 3
+  selection_block: 13
+  min_distance: 10.0
+  grid: 0
   x84: true
   photometric: false
+  reference: false
+  x84_frames: 1
+  reacquire: false
+  reacquire_below: 30
+  relocalise: false
+  relocalise_method: sift
+  min_inliers: 4
+  min_hull_fraction: 0.005
+  max_condition: 1.0e5
 video: false
 image:
   bounded: true
@@ -63,4 +77,6 @@ settle_window: 100.0
 settle_dwell: 30.0
 max_limit_cycle: 0.10
 seed: 1
+sitl:
+  channels: {}
 faults: []

@@ -18,6 +18,8 @@ tracking::TrackerOptions thesisTracker(int window, int levels) {
   t.x84 = false;
   t.photometric_normalisation = false;  // the thesis's tracker: frame to frame, no normalisation
   t.reference_registration = false;
+  t.selection_block = 0;  // G scored over the window (R4.1), not on a small block
+  t.grid = 0;
   return t;
 }
 
