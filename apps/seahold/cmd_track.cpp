@@ -444,11 +444,11 @@ void trackCommand(const TrackArgs& a) {
     if (ec) spdlog::warn("seahold track: cannot rename {}: {}", video_tmp.string(), ec.message());
   }
   if (!end.empty()) spdlog::warn("seahold track: stopped: {}", end);
-  int lost[5] = {0, 0, 0, 0, 0};
+  int lost[static_cast<int>(tracking::LossReason::not_relocated) + 1] = {};  // one count per LossReason
   for (const auto& f : tracker.features()) ++lost[static_cast<int>(f.reason)];
   spdlog::info("seahold track: {} frames; {} of {} features tracked to the end; lost: left_image {}, diverged {}, "
-               "low_texture {}, x84_outlier {}",
-               frame + 1, lost[0], tracker.features().size(), lost[1], lost[2], lost[3], lost[4]);
+               "low_texture {}, x84_outlier {}, not_relocated {}",
+               frame + 1, lost[0], tracker.features().size(), lost[1], lost[2], lost[3], lost[4], lost[5]);
   std::string why;
   for (const auto& [reason, n] : reasons) why += fmt::format("{}{} {}", why.empty() ? "" : ", ", reason, n);
   spdlog::info("seahold track: {} frames without an estimate{}{}; {} relocalised; {} features re-acquired", no_estimates,
