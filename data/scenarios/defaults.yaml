@@ -70,7 +70,9 @@ initial:
   nu: [0, 0, 0, 0, 0, 0]     # u v w (m/s), p q r (deg/s)
 control:
   # 2.5d | 2.5d-tilt-compensated | 2.5d-full (6.19) | 2d-cog (7.6) | gt-pid (7.1) | ibvs (1.9)
-  # The 2-D schemes use the first two entries of Kp, Kd, Ki (surge x, sway y).
+  # | 2.5d-6dof (a fully actuated vehicle: the full task (6.14) to a body wrench, servo/wrench_law.hpp)
+  # The 2-D schemes use the first two entries of Kp, Kd, Ki (surge x, sway y); 2.5d-6dof reads them
+  # as per-axis gains in physical units (N/m, N m/rad; N s/m ...; preset bluerov2-points).
   scheme: 2.5d
   Ts: 0.2                    # control period, s (R5.6)
   delay: 1                   # periods from image to command (A13)

@@ -44,8 +44,10 @@ const Malformed kMalformed[] = {
     {"map_for_list", "current: {x: 1}\n", "current"},
     {"unknown_preset", "preset: ch99\n", "preset"},
     {"bad_scheme", "control:\n  scheme: pid-of-doom\n", "control.scheme"},
-    // A fossen vehicle has no mapping for the laws' [u v w r] demand yet: refused, naming the model.
-    {"vehicle_without_allocator", "vehicle: bluerov2-heavy\n", "'model'"},
+    // A law whose demand the vehicle's allocator does not take: the BlueROV2's takes a body
+    // wrench, not the default 2.5d law's [u v w r]; ANGUS's takes [u v w r], not 2.5d-6dof's wrench.
+    {"law_for_a_wrench_vehicle", "vehicle: bluerov2-heavy\ncamera: bluerov2-lowlight\n", "control.scheme"},
+    {"wrench_law_for_angus", "control:\n  scheme: 2.5d-6dof\n", "control.scheme"},
 };
 
 class MalformedScenario : public ::testing::TestWithParam<Malformed> {};

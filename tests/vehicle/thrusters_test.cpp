@@ -35,7 +35,7 @@ TEST(Thrusters, TheAngusAllocatorIsTheA1Mapping) {
   }
   const auto fossen = io::loadVehicleFile(test::vehicleDataFile("bluerov2-heavy"));
   EXPECT_EQ(fossen->thrusterNames().size(), 8u);
-  EXPECT_FALSE(makeAllocator(*fossen, {}));  // no [u v w r] mapping for it yet
+  EXPECT_EQ(makeAllocator(*fossen, {})->input(), DemandKind::BodyWrench);  // wrench_allocator_test.cpp
 }
 
 TEST(Thrusters, SaturatesEachInputToUnitRange) {

@@ -24,6 +24,7 @@ std::string toString(Scheme s) {
     case Scheme::Cog2D: return "2d-cog";
     case Scheme::GroundTruthPid: return "gt-pid";
     case Scheme::ImageBased: return "ibvs";
+    case Scheme::TwoHalfD6Dof: return "2.5d-6dof";
   }
   return "?";
 }
@@ -63,9 +64,9 @@ void applyWithPresets(LayeredYaml& tree, const fs::path& file, const YAML::Node&
 Scheme parseScheme(const Reader& r) {
   const std::string s = r.text("control.scheme");
   for (Scheme c : {Scheme::TwoHalfD, Scheme::TwoHalfDTiltCompensated, Scheme::TwoHalfDFull, Scheme::Cog2D,
-                   Scheme::GroundTruthPid, Scheme::ImageBased})
+                   Scheme::GroundTruthPid, Scheme::ImageBased, Scheme::TwoHalfD6Dof})
     if (toString(c) == s) return c;
-  r.fail("control.scheme", s, "one of 2.5d, 2.5d-tilt-compensated, 2.5d-full, 2d-cog, gt-pid, ibvs");
+  r.fail("control.scheme", s, "one of 2.5d, 2.5d-tilt-compensated, 2.5d-full, 2d-cog, gt-pid, ibvs, 2.5d-6dof");
 }
 
 std::vector<Vec3> parsePoints(const Reader& r) {

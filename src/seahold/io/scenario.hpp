@@ -34,6 +34,7 @@ enum class Scheme {
   Cog2D,                   ///< "2d-cog": chapter 7's centre-of-gravity law (7.6)/(7.7), restoring sign (A10)
   GroundTruthPid,          ///< "gt-pid": the ground-truth PID (7.1) on true position and velocity (A10)
   ImageBased,              ///< "ibvs": the image-based point law (1.9)/(7.4)
+  TwoHalfD6Dof,            ///< "2.5d-6dof": the full task (6.14) to a body wrench, for a fully actuated vehicle
 };
 
 enum class Plant { Vehicle, Rig };

@@ -13,12 +13,14 @@ HoldPolicy::HoldPolicy(double T_s) : a_(1.0 - std::exp(-T_s / kTimeConstantS)) {
 void HoldPolicy::fresh(const ControlOutput& out) {
   last_ = out;
   demand_ = have_ ? Vec4(demand_ + a_ * (out.demand - demand_)) : out.demand;
+  wrench_ = have_ ? Vec6(wrench_ + a_ * (out.wrench - wrench_)) : out.wrench;
   have_ = true;
 }
 
 ControlOutput HoldPolicy::held() const {
   ControlOutput out = last_;
   out.demand = demand_;
+  out.wrench = wrench_;
   return out;
 }
 

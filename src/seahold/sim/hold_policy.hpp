@@ -1,6 +1,6 @@
 #pragma once
 // The command held in a period without a fresh measurement (run.hpp): the last fresh output
-// with its demand replaced by the fresh demands low-pass filtered,
+// with its demand (and body wrench) replaced by the fresh ones low-pass filtered,
 //   d_k = d_{k-1} + (1 - exp(-T_s / tau)) (u_k - d_{k-1}),   tau = 5 s,
 // the thrust that balanced the current, without the limit cycle's swing that the very last
 // command may be caught in. Zero thrust before the first fresh period.
@@ -22,6 +22,7 @@ class HoldPolicy {
   double a_;
   ControlOutput last_;
   Vec4 demand_ = Vec4::Zero();
+  Vec6 wrench_ = Vec6::Zero();
   bool have_ = false;
 };
 

@@ -155,6 +155,12 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
   if (!allocator)
     throw InputError(sc.vehicle_file.string(), "model", model->kind(),
                      "a vehicle whose thrusters the loop's laws can command ([u v w r] demands: the ANGUS kinds)");
+  const LawEntry* law_entry = options.law ? options.law : laws().find(io::toString(ctl.scheme));
+  const vehicle::DemandKind law_output = law_entry ? law_entry->needs.output : vehicle::DemandKind::Uvwr;
+  if (law_output != allocator->input())
+    throw InputError(sc.name, "control.scheme", io::toString(ctl.scheme),
+                     fmt::format("a law whose demand this vehicle's allocator takes ({} for {}; the law gives a {})",
+                                 vehicle::toString(allocator->input()), model->name(), vehicle::toString(law_output)));
   const Eigen::Index n_thrusters = static_cast<Eigen::Index>(model->thrusterNames().size());
   const bool tracked = sc.sensor == io::Sensor::Images;
 
@@ -394,7 +400,9 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     }
     if (no_command) stop = StopEvent{Status::Lost, fmt::format("no command at t = {:.1f} s: {}", t, *no_command)};
     std::optional<StageTimer> timer(std::in_place, prof, Stage::Control);
-    const vehicle::AllocatedCommand thrust = allocator->command(control.demand);
+    const vehicle::AllocatedCommand thrust = law_output == vehicle::DemandKind::BodyWrench
+                                                 ? allocator->commandWrench(control.wrench)
+                                                 : allocator->command(control.demand);
     saturated_periods += allocator->atLimit(thrust.U);
     ++periods;
     pending.push_back(thrust.U);

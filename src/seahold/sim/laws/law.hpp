@@ -17,6 +17,7 @@
 #include "seahold/io/scenario.hpp"
 #include "seahold/servo/pid.hpp"
 #include "seahold/sim/correspondences.hpp"
+#include "seahold/vehicle/thruster_allocator.hpp"
 
 namespace seahold::sim {
 
@@ -29,12 +30,16 @@ enum class LawInput {
 
 struct LawNeeds {
   LawInput input = LawInput::DecomposedHomography;
+  /// What the law hands the loop: ANGUS's [u v w r] (ControlOutput::demand) or a body wrench
+  /// (ControlOutput::wrench). The loop refuses a vehicle whose allocator takes the other.
+  vehicle::DemandKind output = vehicle::DemandKind::Uvwr;
   bool image() const { return input != LawInput::TrueState; }
   bool decomposition() const { return input == LawInput::DecomposedHomography; }
 };
 
 struct ControlOutput {
   Vec4 demand = Vec4::Zero();   ///< [u v w r] thrust demand (A1: the thruster mapping's input)
+  Vec6 wrench = Vec6::Zero();   ///< body wrench [X Y Z K M N], N and N m (a law whose output is BodyWrench)
   Vec6 e = Vec6::Zero();        ///< the task function (2-D schemes: e_x, e_y in the first two)
   Vec6 integral = Vec6::Zero(); ///< the PID's integral of e after this sample (2-D: first two; zero without a PID)
 };

@@ -10,6 +10,7 @@ void registerTwoHalfDFullLaw(LawRegistry& registry);
 void registerCogLaw(LawRegistry& registry);
 void registerImageBasedLaw(LawRegistry& registry);
 void registerGroundTruthPidLaw(LawRegistry& registry);
+void registerTwoHalfD6DofLaw(LawRegistry& registry);
 
 const LawRegistry& laws() {
   static const LawRegistry registry = [] {
@@ -19,6 +20,7 @@ const LawRegistry& laws() {
     registerCogLaw(r);             // 2d-cog (7.6), (7.7)
     registerImageBasedLaw(r);      // ibvs (1.9)
     registerGroundTruthPidLaw(r);  // gt-pid (7.1)
+    registerTwoHalfD6DofLaw(r);    // 2.5d-6dof: the full task to a body wrench (servo/wrench_law.hpp)
     return r;
   }();
   return registry;
