@@ -5,3 +5,4 @@ seahold_test(test_experiments_faults SOURCES faults_test.cpp DEPS seahold::exper
 seahold_test(test_experiments_tracker_study SOURCES tracker_study_test.cpp DEPS seahold::experiments)
 seahold_test(test_experiments_study SOURCES study_test.cpp DEPS seahold::experiments)
 seahold_test(test_experiments_currents SOURCES currents_test.cpp DEPS seahold::experiments)
+seahold_test(test_experiments_bluerov2 SOURCES bluerov2_test.cpp DEPS seahold::experiments)

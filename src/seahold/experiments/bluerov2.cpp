@@ -1,0 +1,91 @@
+#include "seahold/experiments/bluerov2.hpp"
+
+#include <fmt/format.h>
+
+#include "seahold/core/error.hpp"
+#include "seahold/io/atomic_file.hpp"
+#include "seahold/io/scenario.hpp"
+#include "seahold/io/vehicle_file.hpp"
+#include "seahold/sim/run.hpp"
+
+namespace seahold::experiments {
+
+namespace {
+
+constexpr double kFractions[] = {0.25, 0.5, 0.75, 0.9, 1.1};
+const char* const kAxes[] = {"surge", "sway", "heave"};
+
+sim::Outcome run(const std::string& preset, std::vector<std::string> sets, bool quick) {
+  if (quick) sets.insert(sets.end(), {"duration=150", "settle_window=50"});
+  return sim::runScenario(io::loadScenario({.preset = preset, .sets = std::move(sets)}));
+}
+
+std::string residualMm(const sim::Outcome& o) {
+  return o.final_position_error_m ? fmt::format("{:.1f}", 1000.0 * o.final_position_error_m->norm()) : "-";
+}
+
+std::string row(const Bluerov2Run& r) {
+  const sim::Outcome& o = r.outcome;
+  const bool surge_case = r.capacity_fraction > 0.0;
+  return fmt::format("| {} | {} | {} | {} | {} | {} | {:.3f} | {:.0f} % |\n", r.vehicle, r.preset,
+                     surge_case ? fmt::format("{:.3f}", r.current_mps) : "preset's",
+                     surge_case ? fmt::format("{:.2f}", r.capacity_fraction) : "-", sim::toString(o.status),
+                     residualMm(o), o.max_excursion_m, 100.0 * o.saturated_fraction);
+}
+
+}  // namespace
+
+Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
+  Bluerov2Report rep;
+  const auto model = io::loadScenarioVehicle(io::loadScenario({.preset = "bluerov2-points"}));
+  const auto* fossen = dynamic_cast<const vehicle::FossenModel*>(model.get());
+  SEAHOLD_CHECK(fossen != nullptr, "bluerov2-points names a fossen vehicle");
+  auto capacity = vehicle::fossenCurrentCapacity(fossen->params());
+  SEAHOLD_CHECK(static_cast<bool>(capacity), "the BlueROV2 hovers: " + std::string(capacity.message()));
+  rep.capacity = *capacity;
+  double surge = 0.0;  // a current against the nose: along -x
+  for (const auto& c : rep.capacity)
+    if (c.dof == 0 && c.sign < 0) surge = c.speed_mps;
+
+  for (double f : kFractions) {
+    const double v = f * surge;
+    const std::string current = fmt::format("current=[{:.4f},0,0]", -v);
+    rep.points.push_back({"BlueROV2 Heavy", "bluerov2-points", v, f, run("bluerov2-points", {current}, opt.quick)});
+    rep.points.push_back({"ANGUS 003", "ch6-run1", v, f, run("ch6-run1", {current}, opt.quick)});
+  }
+  if (!opt.quick) {
+    rep.images.push_back({"BlueROV2 Heavy", "bluerov2-2.5d-images", 0, 0, run("bluerov2-2.5d-images", {}, false)});
+    rep.images.push_back({"ANGUS 003", "angus-2.5d-images", 0, 0, run("angus-2.5d-images", {}, false)});
+  }
+
+  std::string md = "## BlueROV2 Heavy beside ANGUS 003\n\n";
+  md += fmt::format("{}\n\n", opt.quick ? "Quick run: 150 s runs judged over their last 50 s, no image runs."
+                                        : "Full runs of each preset's duration.");
+  md += "Static current capacity of the BlueROV2 Heavy (level, at rest, hover held; vehicle/fossen_capacity.hpp):\n\n";
+  md += "| axis | current | most thrust against it (N) | current held (m/s) |\n|---|---|---|---|\n";
+  for (const auto& c : rep.capacity)
+    md += fmt::format("| {} | {} | {:.1f} | {:.3f} |\n", kAxes[c.dof], c.sign > 0 ? "along +e" : "along -e",
+                      c.max_force_N, c.speed_mps);
+  md += "\nIdeal points, a surge current against the nose at fractions of the BlueROV2's surge capacity "
+        "(BlueROV2: 2.5d-6dof, the full task to a body wrench; ANGUS: the thesis's reduced 2.5d law):\n\n";
+  const std::string header =
+      "| vehicle | preset | current (m/s) | of capacity | status | residual (mm) | max excursion (m) | saturated |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  md += header;
+  for (const auto& r : rep.points) md += row(r);
+  if (!rep.images.empty()) {
+    md += "\nRendered gravel 3 m below, tracker in the loop, each preset's current (-0.2, -0.1, -0.1) m/s "
+          ":\n\n" + header;
+    for (const auto& r : rep.images) md += row(r);
+  }
+  md += fmt::format("\n`seahold reproduce bluerov2{}`\n", opt.quick ? " --quick" : "");
+  rep.markdown = md;
+  io::writeFileAtomically(opt.out_dir / "reproduction-bluerov2.md", md);
+  int held = 0;
+  for (const auto& r : rep.points) held += r.vehicle[0] == 'B' && r.outcome.status == sim::Status::Held;
+  rep.brief = fmt::format("bluerov2: surge capacity {:.3f} m/s; points held at {} of {} current levels",
+                          surge, held, std::size(kFractions));
+  return rep;
+}
+
+}  // namespace seahold::experiments
