@@ -49,9 +49,14 @@ geometry::PlanarMotionEstimate rotatedCamera(const Mat3& cRd) {
 
 TEST(LawRegistry, EveryScenarioSchemeIsRegisteredWithItsNeeds) {
   for (io::Scheme s : {io::Scheme::TwoHalfD, io::Scheme::TwoHalfDTiltCompensated, io::Scheme::TwoHalfDFull,
-                       io::Scheme::Cog2D, io::Scheme::GroundTruthPid, io::Scheme::ImageBased})
+                       io::Scheme::Cog2D, io::Scheme::GroundTruthPid, io::Scheme::ImageBased, io::Scheme::TwoHalfD6Dof})
     EXPECT_NE(laws().find(io::toString(s)), nullptr) << io::toString(s);
-  EXPECT_EQ(laws().names().size(), 6u);
+  EXPECT_EQ(laws().names().size(), 7u);
+  // Only the fully actuated law hands the loop a body wrench; the others, ANGUS's [u v w r].
+  for (const std::string& name : laws().names())
+    EXPECT_EQ(laws().find(name)->needs.output,
+              name == "2.5d-6dof" ? vehicle::DemandKind::BodyWrench : vehicle::DemandKind::Uvwr) << name;
+  EXPECT_EQ(laws().find("2.5d-6dof")->needs.input, LawInput::DecomposedHomography);
   EXPECT_EQ(laws().find("2.5d")->needs.input, LawInput::DecomposedHomography);
   EXPECT_EQ(laws().find("2.5d-full")->needs.input, LawInput::DecomposedHomography);
   EXPECT_EQ(laws().find("2d-cog")->needs.input, LawInput::Homography);
