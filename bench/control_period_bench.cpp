@@ -1,4 +1,5 @@
-// One control period of the chapter 6 loop and its parts, and the 176-run sweep.
+// One control period of the chapter 6 loop and its parts, the same for the BlueROV2 Heavy (8
+// thrusters, the 6-d.o.f. law and the wrench allocation) beside ANGUS 003, and the 176-run sweep.
 //   build/release/bin/bench_control_period [--benchmark_filter=...]
 // Targets (issue "foundation"): one period under 20 us; the 176 x 600 s sweep under 10 s with -j 2.
 #include <benchmark/benchmark.h>
@@ -13,6 +14,7 @@
 #include "seahold/sim/point_sensor.hpp"
 #include "seahold/sim/run.hpp"
 #include "seahold/vehicle/propagator.hpp"
+#include "seahold/vehicle/thruster_allocator.hpp"
 
 namespace {
 
@@ -88,16 +90,43 @@ void BM_Integrate200msBlueRov2Heavy(benchmark::State& state) {
 }
 BENCHMARK(BM_Integrate200msBlueRov2Heavy);
 
-/// The whole loop: a 600 s run of ch6-run1 without a run folder, reported per period.
-void BM_ControlPeriodInLoop(benchmark::State& state) {
-  const io::Scenario& sc = run1();
+/// The demand-to-commands step of each vehicle: ANGUS's A1 mapping of [u v w r] and the
+/// BlueROV2's allocation of a body wrench (pseudo-inverse, inside the thrust ranges, then the
+/// inverse thrust curves), at a demand that saturates neither.
+void BM_AllocateAngusA1(benchmark::State& state) {
+  const auto model = io::loadVehicleFile(run1().vehicle_file);
+  const auto allocator = vehicle::makeAllocator(*model, {.saturate = true});
+  const Vec4 demand(0.3, 0.2, -0.1, 0.05);
+  for (auto _ : state) benchmark::DoNotOptimize(allocator->command(demand).U);
+}
+BENCHMARK(BM_AllocateAngusA1);
+
+void BM_AllocateBlueRov2Heavy(benchmark::State& state) {
+  const io::Scenario sc = io::loadScenario({.preset = "bluerov2-points"});
+  const auto model = io::loadScenarioVehicle(sc);
+  const auto allocator = vehicle::makeAllocator(*model, {.saturate = true});
+  Vec6 tau;
+  tau << 12.0, -8.0, 5.0, 0.3, -0.2, 0.4;
+  for (auto _ : state) benchmark::DoNotOptimize(allocator->commandWrench(tau).U);
+}
+BENCHMARK(BM_AllocateBlueRov2Heavy);
+
+/// The whole loop without a run folder, reported per period: `preset`'s run.
+void controlPeriodInLoop(benchmark::State& state, const char* preset) {
+  const io::Scenario sc = io::loadScenario({.preset = preset});
   const double periods = sc.duration / sc.control.Ts + 1;
   for (auto _ : state) benchmark::DoNotOptimize(sim::runScenario(sc).steps);
   // kIsRate divides by the time, kInvert turns it into time per unit: 1e-6 periods -> us/period.
   state.counters["us_per_period"] =
       benchmark::Counter(1e-6 * periods, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+/// ANGUS 003: a 600 s run of ch6-run1 (4 thrusters, the reduced 2 1/2 D law, A1).
+void BM_ControlPeriodInLoop(benchmark::State& state) { controlPeriodInLoop(state, "ch6-run1"); }
 BENCHMARK(BM_ControlPeriodInLoop)->Unit(benchmark::kMillisecond);
+/// The BlueROV2 Heavy: a 300 s run of bluerov2-points (8 thrusters, the 2.5d-6dof law, the
+/// wrench allocation and the inverse thrust curves), on ideal points as ch6-run1.
+void BM_ControlPeriodInLoopBlueRov2Heavy(benchmark::State& state) { controlPeriodInLoop(state, "bluerov2-points"); }
+BENCHMARK(BM_ControlPeriodInLoopBlueRov2Heavy)->Unit(benchmark::kMillisecond);
 
 /// R6.3 a: 176 runs of 600 s with -j 2 (wall time).
 void BM_Sweep176(benchmark::State& state) {

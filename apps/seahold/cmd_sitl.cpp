@@ -54,6 +54,9 @@ void sitlCommand(const SitlArgs& a) {
   opt.timeout_s = a.timeout;
   opt.stop = &stopRequested();
   if (a.mcap && a.out.empty()) throw InputError("command line", "--mcap", "(no --out)", "an --out folder for run.mcap");
+  if (sc.control.attitude_hold)
+    throw InputError(sc.name, "control.attitude_hold", "(set)",
+                     "null for sitl: the autopilot in the loop (ArduSub) runs its own attitude loop");
   std::optional<FolderLock> lock;
   if (!a.out.empty()) {
     lock.emplace(claimFolder(a.out, a.force, "sitl"));

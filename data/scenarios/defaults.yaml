@@ -85,6 +85,9 @@ control:
   controlled_point: 0        # index of the target point used in the task (6.14)
   saturation: true           # thruster saturation to [-1, 1] (A1)
   integral_limit: null       # optional clamp on |integral of e| per component (anti-windup)
+  # 2.5d-6dof only: an autopilot's inner roll/pitch loop from the IMU (sim/attitude_hold.hpp),
+  # e.g. {rate_hz: 50, Kp: [13, 13], Kd: [3, 3]} (roll, pitch; N m/rad, N m s/rad); null: none
+  attitude_hold: null
   estimator: dlt             # dlt | ransac (R3.6)
 noise:
   sigma_pix: 0.0             # tracking noise of (6.31), pixels: sigma_m = sigma_pix * d* / 800

@@ -48,6 +48,9 @@ const Malformed kMalformed[] = {
     // wrench, not the default 2.5d law's [u v w r]; ANGUS's takes [u v w r], not 2.5d-6dof's wrench.
     {"law_for_a_wrench_vehicle", "vehicle: bluerov2-heavy\ncamera: bluerov2-lowlight\n", "control.scheme"},
     {"wrench_law_for_angus", "control:\n  scheme: 2.5d-6dof\n", "control.scheme"},
+    // The inner attitude loop replaces a body-wrench law's roll and pitch moments: not ANGUS's law.
+    {"attitude_hold_without_a_wrench_law", "control:\n  attitude_hold: {rate_hz: 50, Kp: [1, 1], Kd: [1, 1]}\n",
+     "control.attitude_hold"},
 };
 
 class MalformedScenario : public ::testing::TestWithParam<Malformed> {};

@@ -8,18 +8,37 @@
 namespace seahold::experiments {
 namespace {
 
-// The quick report: the capacity table and both vehicles at each current level; the BlueROV2
-// holds within its capacity and is not held beyond it, where the drag exceeds its thrust.
-TEST(Bluerov2Report, QuickReportHoldsWithinCapacityAndNotBeyond) {
+// The quick report: the capacity table and both vehicles at each current level. The BlueROV2
+// holds in surge flows below the speed where the Munk moment overcomes its pitch stiffness with
+// the law's K_P (vehicle/fossen_capacity.hpp) and is not held well above it, nor beyond its
+// capacity, where the drag exceeds its thrust; with the attitude hold it holds well above it.
+TEST(Bluerov2Report, QuickReportHoldsBelowThePitchDivergenceAndNotAbove) {
   const auto dir = std::filesystem::temp_directory_path() / "seahold-bluerov2-report";
   std::filesystem::create_directories(dir);
   const Bluerov2Report r = reproduceBluerov2({.out_dir = dir, .quick = true});
   EXPECT_EQ(r.capacity.size(), 6u);
-  ASSERT_EQ(r.points.size(), 10u);
+  EXPECT_GT(r.pitch_divergence_with_law_mps, r.pitch_divergence_mps);
+  ASSERT_EQ(r.points.size(), 15u);
   for (const Bluerov2Run& run : r.points) {
-    if (run.vehicle != "BlueROV2 Heavy") continue;
-    if (run.capacity_fraction <= 0.5) EXPECT_EQ(run.outcome.status, sim::Status::Held) << run.current_mps;
-    if (run.capacity_fraction > 1.0) EXPECT_NE(run.outcome.status, sim::Status::Held) << run.current_mps;
+    if (run.preset == "bluerov2-points") {
+      if (run.current_mps < r.pitch_divergence_with_law_mps) {
+        EXPECT_EQ(run.outcome.status, sim::Status::Held) << run.current_mps;
+      }
+      if (run.current_mps > 1.2 * r.pitch_divergence_with_law_mps || run.capacity_fraction > 1.0) {
+        EXPECT_NE(run.outcome.status, sim::Status::Held) << run.current_mps;
+      }
+    }
+    // With the 50 Hz attitude hold the pitch holds: held well above the visual-rate divergence
+    // (at 0.9 of capacity the 150 s quick run has not settled yet; its full 300 s run holds,
+    // FullyActuated.AnAttitudeHoldKeepsTheBlueRov2OnStationNearItsSurgeCapacity), not beyond it.
+    if (run.preset == "bluerov2-points-attitude-hold") {
+      if (run.capacity_fraction <= 0.75) {
+        EXPECT_EQ(run.outcome.status, sim::Status::Held) << run.current_mps;
+      }
+      if (run.capacity_fraction > 1.0) {
+        EXPECT_NE(run.outcome.status, sim::Status::Held) << run.current_mps;
+      }
+    }
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "reproduction-bluerov2.md"));
   std::filesystem::remove_all(dir);

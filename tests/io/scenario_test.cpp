@@ -138,6 +138,31 @@ TEST(Scenario, TrackerSelectionKeysAreCheckedByKey) {
   EXPECT_EQ(refusal("tracker:\n  features: 0\n").key(), "tracker.features");
 }
 
+TEST(Scenario, AttitudeHoldIsAnOptionalMapCheckedByKey) {
+  EXPECT_FALSE(loadScenario({}).control.attitude_hold.has_value());
+  const Scenario sc = loadScenario({.sets = {"control.attitude_hold={rate_hz: 50, Kp: [13, 12], Kd: [3, 2]}",
+                                             "control.attitude_hold.rate_hz=25"}});
+  ASSERT_TRUE(sc.control.attitude_hold.has_value());
+  EXPECT_DOUBLE_EQ(sc.control.attitude_hold->rate_hz, 25.0);
+  EXPECT_EQ(sc.control.attitude_hold->Kp, Vec2(13, 12));
+  EXPECT_EQ(sc.control.attitude_hold->Kd, Vec2(3, 2));
+  const std::string ok = "control:\n  attitude_hold: {rate_hz: 50, Kp: [13, 13], Kd: [3, 3]}\n";
+  EXPECT_NO_THROW(loadScenario({.file = writeTemp("ok.yaml", ok)}));
+  EXPECT_EQ(refusal("control:\n  attitude_hold: 50\n").key(), "control.attitude_hold");
+  EXPECT_EQ(refusal("control:\n  attitude_hold: {rate: 50, Kp: [1, 1], Kd: [1, 1]}\n").key(), "control.attitude_hold.rate");
+  EXPECT_EQ(refusal("control:\n  attitude_hold: {Kp: [1, 1], Kd: [1, 1]}\n").key(), "control.attitude_hold.rate_hz");
+  EXPECT_EQ(refusal("control:\n  attitude_hold: {rate_hz: 2, Kp: [1, 1], Kd: [1, 1]}\n").key(),
+            "control.attitude_hold.rate_hz");  // under one step per 0.2 s period
+  EXPECT_EQ(refusal("control:\n  attitude_hold: {rate_hz: 1000, Kp: [1, 1], Kd: [1, 1]}\n").key(),
+            "control.attitude_hold.rate_hz");  // steps shorter than the 20 ms integration step
+  EXPECT_EQ(refusal("control:\n  attitude_hold: {rate_hz: 50, Kp: [1, -1], Kd: [1, 1]}\n").key(),
+            "control.attitude_hold.Kp");
+  EXPECT_EQ(refusal("control:\n  attitude_hold: {rate_hz: 50, Kp: [1, 1], Kd: [.nan, 1]}\n").key(),
+            "control.attitude_hold.Kd.0");
+  EXPECT_EQ(refusal("control:\n  attitude_hold: {rate_hz: 50, Kp: [1, 1, 1], Kd: [1, 1]}\n").key(),
+            "control.attitude_hold.Kp");
+}
+
 TEST(Scenario, RelocaliseAfterIsANonNegativeTime) {
   EXPECT_DOUBLE_EQ(loadScenario({}).tracker.relocalise_after, 1.0);
   EXPECT_DOUBLE_EQ(loadScenario({.sets = {"tracker.relocalise_after=0"}}).tracker.relocalise_after, 0.0);

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "seahold/io/vehicle_file.hpp"
+#include "seahold/sim/attitude_hold.hpp"
 #include "seahold/sim/run.hpp"
 #include "seahold/vehicle/fossen_capacity.hpp"
 
@@ -26,19 +27,58 @@ TEST(FullyActuated, BlueRov2HoldsOnPointsUnderTheDefaultCurrent) {
   EXPECT_LT(o.final_orientation_error_deg.value().norm(), 0.5);
 }
 
-// Half the static surge capacity (vehicle/fossen_capacity.hpp), against the nose: held on station.
-TEST(FullyActuated, BlueRov2HoldsOnPointsAtHalfItsSurgeCapacity) {
-  const io::Scenario base = preset("bluerov2-points");
-  const auto model = io::loadScenarioVehicle(base);
+/// The BlueROV2's static surge capacity against the nose (vehicle/fossen_capacity.hpp), m/s.
+double surgeCapacity() {
+  const auto model = io::loadScenarioVehicle(preset("bluerov2-points"));
   const auto capacity = vehicle::fossenCurrentCapacity(dynamic_cast<const vehicle::FossenModel&>(*model).params());
-  ASSERT_TRUE(capacity.has_value());
+  EXPECT_TRUE(capacity.has_value());
   double surge = 0.0;
-  for (const auto& c : *capacity)
+  for (const auto& c : capacity.value())
     if (c.dof == 0 && c.sign < 0) surge = c.speed_mps;
+  return surge;
+}
+
+std::string surgeCurrent(double speed) { return fmt::format("current=[{},0,0]", -speed); }
+
+// Half the static surge capacity, against the nose: held on station.
+TEST(FullyActuated, BlueRov2HoldsOnPointsAtHalfItsSurgeCapacity) {
+  const double surge = surgeCapacity();
   ASSERT_GT(surge, 0.3);
-  const Outcome o = runScenario(preset("bluerov2-points", {fmt::format("current=[{},0,0]", -0.5 * surge)}));
+  const Outcome o = runScenario(preset("bluerov2-points", {surgeCurrent(0.5 * surge)}));
   ASSERT_EQ(o.status, Status::Held) << o.stop_reason;
   EXPECT_TRUE(o.on_station);
+}
+
+// The inner loop's moments: the law's force and yaw moment pass through; roll and pitch are
+// -Kp (angle - target) - Kd rate.
+TEST(AttitudeHold, ReplacesOnlyTheRollAndPitchMoments) {
+  const io::AttitudeHold hold{.rate_hz = 50, .Kp = Vec2(13, 11), .Kd = Vec2(3, 2)};
+  vehicle::VehicleState s;
+  s.eta << 1, 2, 3, 0.1, -0.2, 0.3;
+  s.nu << 0.1, 0.2, 0.3, 0.05, -0.04, 0.5;
+  Vec6 tau;
+  tau << 10, -5, 2, 0.7, -0.6, 0.4;
+  const Vec6 out = holdAttitude(tau, s, hold, Vec2(0.02, 0.0));
+  EXPECT_EQ(out.head<3>(), tau.head<3>());
+  EXPECT_EQ(out(5), tau(5));
+  EXPECT_NEAR(out(3), -13 * (0.1 - 0.02) - 3 * 0.05, 1e-15);
+  EXPECT_NEAR(out(4), -11 * -0.2 - 2 * -0.04, 1e-15);
+  EXPECT_EQ(attitudeSubsteps(hold, 0.2), 10);
+  EXPECT_EQ(attitudeSubsteps({.rate_hz = 4.0}, 0.2), 1);
+}
+
+// At 0.9 of the surge capacity the relative flow is far above the pitch divergence speed of the
+// visual-rate law (vehicle::munkDivergenceSpeed with its K_P: 0.38 m/s), and the vehicle is lost
+// in pitch; the 50 Hz attitude hold (K_P = 13 N m/rad: divergence above 1.08 m/s) keeps it level
+// and the station is held.
+TEST(FullyActuated, AnAttitudeHoldKeepsTheBlueRov2OnStationNearItsSurgeCapacity) {
+  const double surge = surgeCapacity();
+  const Outcome visual = runScenario(preset("bluerov2-points", {surgeCurrent(0.9 * surge)}));
+  EXPECT_NE(visual.status, Status::Held);
+  const Outcome held = runScenario(preset("bluerov2-points-attitude-hold", {surgeCurrent(0.9 * surge)}));
+  ASSERT_EQ(held.status, Status::Held) << held.stop_reason;
+  EXPECT_TRUE(held.on_station);
+  EXPECT_LT(std::abs(held.final_orientation_error_deg.value()(1)), 1.0);
 }
 
 // Rendered gravel and the tracker in the loop, cut to 120 s and judged over its last 40 s

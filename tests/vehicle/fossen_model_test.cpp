@@ -141,6 +141,41 @@ TEST(FossenModel, FreeRollAndPitchPeriods) {
   EXPECT_NEAR(2 * firstHalfPeriod(model, 4), T_pitch, 0.01 * T_pitch);
 }
 
+// The added-mass (Munk) moment: in a relative flow U along x the added-mass Coriolis terms give
+// a pitch moment (m_A,33 - m_A,11) u_r w_r and, in a flow along y, a roll moment
+// -(m_A,33 - m_A,22) v_r w_r, which turn the flat vehicle broadside to the flow (Fossen 2011,
+// 6.5). Linearised about level, the pitch stiffness is z_B B - (18.68 - 6.36) U^2 and the roll
+// stiffness z_B B - (18.68 - 7.12) U^2: the free vehicle diverges in pitch above
+// sqrt(1.316 / 12.32) = 0.327 m/s of relative flow, and in roll above 0.337 m/s.
+TEST(FossenModel, MunkMomentOpposesTheRestoringMomentInAFlow) {
+  const FossenParams p = bluerov();
+  const FossenModel model(p);
+  const Mat6 M = p.massMatrix();
+  const double zB_B = 0.01 * kB, h = 1e-5;
+  for (const double U : {0.0, 0.2, 0.5}) {
+    for (const int axis : {0, 1}) {  // the flow along x (pitch) or along y (roll)
+      const int dof = axis == 0 ? 4 : 3;
+      auto moment = [&](double angle) {
+        Vec6 eta = Vec6::Zero();
+        eta(dof) = angle;
+        Vec3 Vc_W = Vec3::Zero();
+        Vc_W(axis) = U;  // the vehicle at rest in a current: nu_r = -R^T Vc
+        return (M * model.nuDotForWrench(eta, Vec6::Zero(), Vc_W, Vec6::Zero()))(dof);
+      };
+      const double stiffness = -(moment(h) - moment(-h)) / (2 * h);
+      const double munk = axis == 0 ? 18.68 - 6.36 : 18.68 - 7.12;
+      EXPECT_NEAR(stiffness, zB_B - munk * U * U, 1e-6) << "U " << U << " axis " << axis;
+    }
+  }
+  EXPECT_NEAR(munkDivergenceSpeed(p, 4), std::sqrt(zB_B / (18.68 - 6.36)), 1e-12);  // 0.327 m/s
+  EXPECT_NEAR(munkDivergenceSpeed(p, 3), std::sqrt(zB_B / (18.68 - 7.12)), 1e-12);  // 0.337 m/s
+  EXPECT_NEAR(munkDivergenceSpeed(p, 4, 0.5), std::sqrt((zB_B + 0.5) / (18.68 - 6.36)), 1e-12);
+  // A vehicle whose heave added mass is the smaller does not diverge.
+  FossenParams slender = p;
+  slender.added_mass(0, 0) = 30.0;
+  EXPECT_TRUE(std::isinf(munkDivergenceSpeed(slender, 4)));
+}
+
 // Static current capacity per axis, from the allocation module's attainable set: the Heavy's
 // horizontal thrusters give 4 F(0.97) cos 45 deg in surge and in sway (the vertical ones hold the
 // hover), the vertical ones 4 F(0.97) in heave, less W - B against a current pushing down (+z),

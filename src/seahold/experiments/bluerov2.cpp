@@ -51,6 +51,8 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
     const double v = f * surge;
     const std::string current = fmt::format("current=[{:.4f},0,0]", -v);
     rep.points.push_back({"BlueROV2 Heavy", "bluerov2-points", v, f, run("bluerov2-points", {current}, opt.quick)});
+    rep.points.push_back({"BlueROV2 Heavy + attitude hold", "bluerov2-points-attitude-hold", v, f,
+                          run("bluerov2-points-attitude-hold", {current}, opt.quick)});
     rep.points.push_back({"ANGUS 003", "ch6-run1", v, f, run("ch6-run1", {current}, opt.quick)});
   }
   if (!opt.quick) {
@@ -66,6 +68,24 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
   for (const auto& c : rep.capacity)
     md += fmt::format("| {} | {} | {:.1f} | {:.3f} |\n", kAxes[c.dof], c.sign > 0 ? "along +e" : "along -e",
                       c.max_force_N, c.speed_mps);
+  // The preset's proportional attitude gains add stiffness against the Munk moment.
+  const io::Scenario points = io::loadScenario({.preset = "bluerov2-points"});
+  const double hold_kp = io::loadScenario({.preset = "bluerov2-points-attitude-hold"}).control.attitude_hold.value().Kp(1);
+  rep.pitch_divergence_mps = vehicle::munkDivergenceSpeed(fossen->params(), 4);
+  rep.pitch_divergence_with_law_mps = vehicle::munkDivergenceSpeed(fossen->params(), 4, points.control.Kp(4));
+  md += fmt::format(
+      "\nIn a relative flow U along x the added-mass (Munk) moment (m_A,33 - m_A,11) u_r w_r turns the "
+      "level vehicle broadside to the flow against its hydrostatic pitch stiffness z_G W - z_B B "
+      "(vehicle/fossen_capacity.hpp, munkDivergenceSpeed): the free BlueROV2 diverges in pitch above "
+      "U = {:.3f} m/s, {:.2f} of its surge capacity, and with the preset's pitch K_P = {:g} N m/rad above "
+      "{:.3f} m/s ({:.2f} of capacity). Attitude is controlled at the visual rate (one {:g} s period, "
+      "one period of delay), where a stiffer K_P limit-cycles, so surge currents above that speed are lost "
+      "in pitch; a vehicle that stabilises roll and pitch from its IMU at a higher rate (ArduSub does, at "
+      "400 Hz) keeps its pitch stiffness: bluerov2-points-attitude-hold adds a 50 Hz roll/pitch hold "
+      "from an ideal IMU (sim/attitude_hold.hpp, K_P = {:g} N m/rad: divergence above {:.3f} m/s).\n",
+      rep.pitch_divergence_mps, rep.pitch_divergence_mps / surge, points.control.Kp(4),
+      rep.pitch_divergence_with_law_mps, rep.pitch_divergence_with_law_mps / surge, points.control.Ts,
+      hold_kp, vehicle::munkDivergenceSpeed(fossen->params(), 4, hold_kp));
   md += "\nIdeal points, a surge current against the nose at fractions of the BlueROV2's surge capacity "
         "(BlueROV2: 2.5d-6dof, the full task to a body wrench; ANGUS: the thesis's reduced 2.5d law):\n\n";
   const std::string header =
@@ -78,13 +98,21 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
           ":\n\n" + header;
     for (const auto& r : rep.images) md += row(r);
   }
+  md += "\nThe runs that are not held:\n\n";
+  for (const auto& r : rep.points)
+    if (r.outcome.status != sim::Status::Held)
+      md += fmt::format("- {}, {:.2f} of capacity: {}: {}\n", r.vehicle, r.capacity_fraction,
+                        sim::toString(r.outcome.status), r.outcome.stop_reason);
   md += fmt::format("\n`seahold reproduce bluerov2{}`\n", opt.quick ? " --quick" : "");
   rep.markdown = md;
   io::writeFileAtomically(opt.out_dir / "reproduction-bluerov2.md", md);
-  int held = 0;
-  for (const auto& r : rep.points) held += r.vehicle[0] == 'B' && r.outcome.status == sim::Status::Held;
-  rep.brief = fmt::format("bluerov2: surge capacity {:.3f} m/s; points held at {} of {} current levels",
-                          surge, held, std::size(kFractions));
+  int held = 0, held_with_hold = 0;
+  for (const auto& r : rep.points) {
+    held += r.preset == "bluerov2-points" && r.outcome.status == sim::Status::Held;
+    held_with_hold += r.preset == "bluerov2-points-attitude-hold" && r.outcome.status == sim::Status::Held;
+  }
+  rep.brief = fmt::format("bluerov2: surge capacity {:.3f} m/s; points held at {} of {} current levels, {} with the "
+                          "attitude hold", surge, held, std::size(kFractions), held_with_hold);
   return rep;
 }
 

@@ -4,6 +4,10 @@
 
 #include <Eigen/SVD>
 
+// GCC 12 reports Eigen's 3x3 JacobiSVD as possibly reading its singular values uninitialised (a
+// false positive, shown when Eigen comes from the precompiled header).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 namespace seahold::geometry {
 
 std::optional<std::string> TsaiOptions::validate() const {

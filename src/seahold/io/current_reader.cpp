@@ -14,21 +14,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-std::string keysText(const std::set<std::string>& keys) {
-  std::string s;
-  for (const auto& k : keys) s += (s.empty() ? "" : ", ") + k;
-  return "one of the keys [" + s + "]";
-}
-
-/// Refuses a key of map `n` (at `key`) that is not in `allowed`.
-void checkKeys(const ScenarioReader& r, const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed) {
-  if (!n.IsMap()) r.fail(key, ScenarioReader::scalarText(n), "a map of " + keysText(allowed));
-  for (const auto& kv : n) {
-    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(not a name)";
-    if (!allowed.count(k)) r.fail(key + "." + k, "(unknown key)", keysText(allowed));
-  }
-}
-
 struct MapReader {
   const ScenarioReader& r;
   YAML::Node n;
@@ -66,7 +51,7 @@ struct MapReader {
 
 environment::GaussMarkovOptions gaussMarkov(const MapReader& m, const std::string& k, double unit) {
   const MapReader g{m.r, m.at(k), m.key + "." + k};
-  checkKeys(m.r, g.n, g.key, {"mean", "tau_s", "sd", "min", "max"});
+  m.r.checkKeys(g.n, g.key, {"mean", "tau_s", "sd", "min", "max"});
   environment::GaussMarkovOptions o;
   o.mean = g.number("mean") * unit;
   o.tau_s = g.positive("tau_s");
@@ -89,7 +74,7 @@ std::filesystem::path profileFile(const MapReader& m) {
 
 void parseTide(const MapReader& m, environment::CurrentSpec& s) {
   const MapReader t{m.r, m.at("tide"), m.key + ".tide"};
-  checkKeys(m.r, t.n, t.key, {"flood_azimuth_deg", "ebb_azimuth_deg", "constituents"});
+  m.r.checkKeys(t.n, t.key, {"flood_azimuth_deg", "ebb_azimuth_deg", "constituents"});
   s.flood_azimuth_rad = t.number("flood_azimuth_deg") * kDeg;
   s.ebb_azimuth_rad = t.number("ebb_azimuth_deg") * kDeg;
   const YAML::Node list = t.at("constituents");
@@ -97,7 +82,7 @@ void parseTide(const MapReader& m, environment::CurrentSpec& s) {
     m.r.fail(t.key + ".constituents", ScenarioReader::scalarText(list), "a list of 1 to 64 {name, amplitude_mps, phase_deg, period_h}");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const MapReader c{m.r, list[i], fmt::format("{}.constituents.{}", t.key, i)};
-    checkKeys(m.r, c.n, c.key, {"name", "amplitude_mps", "phase_deg", "period_h"});
+    m.r.checkKeys(c.n, c.key, {"name", "amplitude_mps", "phase_deg", "period_h"});
     s.tide.push_back({.name = c.text("name"),
                       .amplitude_mps = c.nonNegative("amplitude_mps"),
                       .phase_rad = c.number("phase_deg") * kDeg,
@@ -119,11 +104,11 @@ environment::CurrentSpec parseCurrent(const ScenarioReader& r) {
   if (!n.IsMap()) r.fail("current", ScenarioReader::scalarText(n), "a list [X_c, Y_c, Z_c] or a map with `model:`");
   const std::string model = m.text("model");
   if (model == "constant") {
-    checkKeys(r, n, "current", {"model", "value"});
+    r.checkKeys(n, "current", {"model", "value"});
     s.value = m.vec3("value");
   } else if (model == "step" || model == "ramp") {
     s.model = model == "step" ? CurrentModel::Step : CurrentModel::Ramp;
-    checkKeys(r, n, "current", model == "step" ? std::set<std::string>{"model", "from", "to", "start"}
+    r.checkKeys(n, "current", model == "step" ? std::set<std::string>{"model", "from", "to", "start"}
                                                 : std::set<std::string>{"model", "from", "to", "start", "duration"});
     s.from = m.vec3("from");
     s.to = m.vec3("to");
@@ -131,7 +116,7 @@ environment::CurrentSpec parseCurrent(const ScenarioReader& r) {
     if (s.model == CurrentModel::Ramp) s.duration_s = m.positive("duration");
   } else if (model == "gauss-markov") {
     s.model = CurrentModel::GaussMarkov;
-    checkKeys(r, n, "current", {"model", "speed", "azimuth_deg", "elevation_deg"});
+    r.checkKeys(n, "current", {"model", "speed", "azimuth_deg", "elevation_deg"});
     s.speed = gaussMarkov(m, "speed", 1.0);
     if (s.speed.min < 0.0) s.speed.min = 0.0;
     if (s.speed.mean < 0.0) r.fail("current.speed.mean", numberText(s.speed.mean), "a speed >= 0");
@@ -139,12 +124,12 @@ environment::CurrentSpec parseCurrent(const ScenarioReader& r) {
     s.elevation_rad = gaussMarkov(m, "elevation_deg", kDeg);
   } else if (model == "profile") {
     s.model = CurrentModel::Profile;
-    checkKeys(r, n, "current", {"model", "file", "station_depth_m", "variation", "tide"});
+    r.checkKeys(n, "current", {"model", "file", "station_depth_m", "variation", "tide"});
     s.profile = std::make_shared<const environment::CurrentProfile>(environment::CurrentProfile::load(profileFile(m)));
     s.station_depth_m = m.nonNegative("station_depth_m");
     if (m.has("variation")) {
       const MapReader v{r, m.at("variation"), "current.variation"};
-      checkKeys(r, v.n, v.key, {"tau_s", "sd"});
+      r.checkKeys(v.n, v.key, {"tau_s", "sd"});
       environment::GaussMarkovOptions o;
       o.tau_s = v.positive("tau_s");
       o.sd = v.nonNegative("sd");

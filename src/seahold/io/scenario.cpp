@@ -232,6 +232,21 @@ Scenario loadScenario(const ScenarioRequest& request) {
       static_cast<int>(r.integer("control.controlled_point", 0, static_cast<long>(sc.target_points.size()) - 1));
   c.saturation = r.boolean("control.saturation");
   if (!lookup(tree.root, "control.integral_limit").IsNull()) c.integral_limit = r.positive("control.integral_limit");
+  if (const YAML::Node n = r.node("control.attitude_hold"); !n.IsNull()) {
+    r.checkKeys(n, "control.attitude_hold", {"rate_hz", "Kp", "Kd"});
+    AttitudeHold& h = c.attitude_hold.emplace();
+    h.rate_hz = r.positive("control.attitude_hold.rate_hz");
+    // At least one sub-step per period, none shorter than the integration step (read below).
+    if (h.rate_hz * c.Ts < 1.0 - 1e-9)
+      r.fail("control.attitude_hold.rate_hz", numberText(h.rate_hz),
+             "at least one inner step per control period (>= 1 / control.Ts = " + numberText(1.0 / c.Ts) + " Hz)");
+    for (const char* gain : {"Kp", "Kd"}) {
+      const std::string key = std::string("control.attitude_hold.") + gain;
+      const auto v = r.numbers(key, 2);
+      if (!(v[0] >= 0.0 && v[1] >= 0.0)) r.fail(key, numberText(std::min(v[0], v[1])), "two gains >= 0 (roll, pitch)");
+      (gain[1] == 'p' ? h.Kp : h.Kd) = Vec2(v[0], v[1]);
+    }
+  }
   const std::string est = r.text("control.estimator");
   if (est == "dlt") c.estimator = Estimator::Dlt;
   else if (est == "ransac") c.estimator = Estimator::Ransac;
@@ -247,6 +262,9 @@ Scenario loadScenario(const ScenarioRequest& request) {
   sc.integration_step = r.positive("integration_step");
   if (sc.integration_step < kMinIntegrationStep)
     r.fail("integration_step", numberText(sc.integration_step), "an RK4 step of at least 1e-05 s");
+  if (c.attitude_hold && c.attitude_hold->rate_hz * sc.integration_step > 1.0 + 1e-9)
+    r.fail("control.attitude_hold.rate_hz", numberText(c.attitude_hold->rate_hz),
+           "at most 1 / integration_step = " + numberText(1.0 / sc.integration_step) + " Hz");
   if (sc.integration_step > c.Ts)
     r.fail("integration_step", numberText(sc.integration_step), "a step no longer than control.Ts (" + numberText(c.Ts) + " s)");
   if (c.Ts / sc.integration_step > kMaxStepsPerPeriod)

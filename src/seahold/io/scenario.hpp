@@ -43,6 +43,14 @@ std::string toString(Scheme s);
 
 enum class Estimator { Dlt, Ransac };
 
+/// An autopilot's inner roll and pitch loop under a body-wrench law (control.attitude_hold;
+/// sim/attitude_hold.hpp): at rate_hz from the vehicle's attitude and body rates.
+struct AttitudeHold {
+  double rate_hz = 50.0;
+  Vec2 Kp = Vec2::Zero();  ///< roll, pitch: N m/rad
+  Vec2 Kd = Vec2::Zero();  ///< roll, pitch: N m s/rad
+};
+
 struct ControlConfig {
   Scheme scheme = Scheme::TwoHalfD;
   double Ts = 0.2;
@@ -54,6 +62,7 @@ struct ControlConfig {
   int controlled_point = 0;
   bool saturation = true;
   std::optional<double> integral_limit;
+  std::optional<AttitudeHold> attitude_hold;  ///< none: the law's own roll and pitch moments act
   Estimator estimator = Estimator::Dlt;
 };
 

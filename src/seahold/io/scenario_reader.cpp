@@ -90,4 +90,20 @@ Vec6 ScenarioReader::vec6(const std::string& key) const {
   return Eigen::Map<const Vec6>(v.data());
 }
 
+namespace {
+std::string keysText(const std::set<std::string>& keys) {
+  std::string s;
+  for (const auto& k : keys) s += (s.empty() ? "" : ", ") + k;
+  return "one of the keys [" + s + "]";
+}
+}  // namespace
+
+void ScenarioReader::checkKeys(const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed) const {
+  if (!n.IsMap()) fail(key, scalarText(n), "a map of " + keysText(allowed));
+  for (const auto& kv : n) {
+    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(not a name)";
+    if (!allowed.count(k)) fail(key + "." + k, "(unknown key)", keysText(allowed));
+  }
+}
+
 }  // namespace seahold::io

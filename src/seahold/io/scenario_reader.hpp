@@ -1,6 +1,7 @@
 #pragma once
 // Typed access to a merged scenario tree (LayeredYaml): every accessor checks the value and
 // throws InputError naming the file the key came from, the key, the value and what was expected.
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ class ScenarioReader {
   std::vector<double> numbers(const std::string& key, std::size_t size) const;
   Vec3 vec3(const std::string& key) const;
   Vec6 vec6(const std::string& key) const;
+  /// Refuses `n` (the value at `key`) unless it is a map whose keys are all in `allowed`.
+  void checkKeys(const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed) const;
   std::string originOf(const std::string& key) const { return tree_.originOf(key); }
   const LayeredYaml& tree() const { return tree_; }
 

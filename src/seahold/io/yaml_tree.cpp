@@ -55,7 +55,7 @@ std::string keyText(const YAML::Node& key, const std::string& source, const std:
 
 }  // namespace
 
-bool isFreeFormKey(const std::string& path) { return path == "current"; }
+bool isFreeFormKey(const std::string& path) { return path == "current" || path == "control.attitude_hold"; }
 
 std::string LayeredYaml::originOf(const std::string& key) const {
   std::string k = key;
@@ -81,7 +81,8 @@ void checkAgainstSchema(const YAML::Node& overlay, const YAML::Node& schema, con
     }
     const YAML::Node& value = kv.second;
     if (isFreeFormKey(path)) {
-      if (!value.IsSequence() && !value.IsMap()) throw InputError(source, path, text(value), "a list or a map");
+      if (!value.IsSequence() && !value.IsMap() && !value.IsNull())
+        throw InputError(source, path, text(value), "a list, a map or null");
       continue;
     }
     if (expected.IsMap() && expected.size() == 0) {  // an empty map in the schema: free keys, scalar values

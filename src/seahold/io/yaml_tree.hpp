@@ -23,9 +23,9 @@ struct LayeredYaml {
 
 /// Checks overlay's keys and shapes against schema (maps must be maps, sequences sequences,
 /// scalars scalars; a null schema value accepts a scalar; an empty map accepts a map of any keys to
-/// scalars, e.g. sitl.channels). Throws InputError naming source. A top-level key for which
-/// isFreeFormKey() holds (`current`: a list or a map) is checked only for being a list or a map:
-/// its own reader checks the rest.
+/// scalars, e.g. sitl.channels). Throws InputError naming source. A key for which
+/// isFreeFormKey() holds is checked only for being a list, a map or null: its own reader checks
+/// the rest.
 void checkAgainstSchema(const YAML::Node& overlay, const YAML::Node& schema, const std::string& source,
                         const std::string& prefix = "");
 
@@ -37,7 +37,8 @@ void mergeLayer(LayeredYaml& into, const YAML::Node& overlay, const std::string&
 /// to the tree. Throws InputError for a malformed expression or an index out of range.
 void applySet(LayeredYaml& into, const std::string& expression, const YAML::Node& schema);
 
-/// Top-level keys whose content its reader checks (io/current_reader.hpp): {"current"}.
+/// Keys whose content their reader checks: "current" (io/current_reader.hpp) and
+/// "control.attitude_hold" (io/scenario.cpp).
 bool isFreeFormKey(const std::string& path);
 
 /// The node at a dotted path, or an undefined node.

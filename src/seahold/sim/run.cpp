@@ -20,6 +20,7 @@
 #include "seahold/sim/fault_schedule.hpp"
 #include "seahold/sim/hold_policy.hpp"
 #include "seahold/sim/mcap_log.hpp"
+#include "seahold/sim/attitude_hold.hpp"
 #include "seahold/sim/plant.hpp"
 #include "seahold/sim/sensor.hpp"
 #include "seahold/sim/station_displacement.hpp"
@@ -161,6 +162,12 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     throw InputError(sc.name, "control.scheme", io::toString(ctl.scheme),
                      fmt::format("a law whose demand this vehicle's allocator takes ({} for {}; the law gives a {})",
                                  vehicle::toString(allocator->input()), model->name(), vehicle::toString(law_output)));
+  const std::optional<io::AttitudeHold>& attitude_hold = ctl.attitude_hold;
+  if (attitude_hold && law_output != vehicle::DemandKind::BodyWrench)
+    throw InputError(sc.name, "control.attitude_hold", "(set)",
+                     fmt::format("null for {}: the inner attitude loop replaces the roll and pitch moments of a "
+                                 "body-wrench law (2.5d-6dof on a fossen vehicle)", io::toString(ctl.scheme)));
+  const Vec2 attitude_target = sc.eta0.segment<2>(3);
   const Eigen::Index n_thrusters = static_cast<Eigen::Index>(model->thrusterNames().size());
   const bool tracked = sc.sensor == io::Sensor::Images;
 
@@ -183,8 +190,12 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
                                                                     model->thrusterNames());
   }
 
-  std::deque<vehicle::ThrusterVector> pending(static_cast<std::size_t>(ctl.delay),
-                                              vehicle::ThrusterVector::Zero(n_thrusters));  // R5.6, A13
+  // The law's commands wait `delay` periods (R5.6, A13); the wrench too, for the attitude hold.
+  struct Command {
+    vehicle::ThrusterVector U;
+    Vec6 wrench = Vec6::Zero();
+  };
+  std::deque<Command> pending(static_cast<std::size_t>(ctl.delay), {vehicle::ThrusterVector::Zero(n_thrusters)});
   OutcomeAccumulator outcome(sc.eta0, {.settle_window_s = sc.settle_window,
                                        .settle_dwell_s = sc.settle_dwell,
                                        .max_limit_cycle_m = sc.max_limit_cycle,
@@ -403,12 +414,20 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     const vehicle::AllocatedCommand thrust = law_output == vehicle::DemandKind::BodyWrench
                                                  ? allocator->commandWrench(control.wrench)
                                                  : allocator->command(control.demand);
-    saturated_periods += allocator->atLimit(thrust.U);
     ++periods;
-    pending.push_back(thrust.U);
-    vehicle::ThrusterVector U = pending.front();  // the command of `delay` periods ago acts now
+    pending.push_back({thrust.U, control.wrench});
+    const Command acting = pending.front();  // the command of `delay` periods ago acts now
     pending.pop_front();
-    if (af.thruster_stuck) U[0] = *af.thruster_stuck;  // the port thruster
+    // The thrusters' commands now: the law's, or its wrench with the inner loop's roll and pitch.
+    auto commandNow = [&] {
+      vehicle::ThrusterVector U =
+          attitude_hold ? allocator->commandWrench(holdAttitude(acting.wrench, plant.state(), *attitude_hold, attitude_target)).U
+                        : acting.U;
+      if (af.thruster_stuck) U[0] = *af.thruster_stuck;  // the port thruster
+      return U;
+    };
+    vehicle::ThrusterVector U = commandNow();
+    saturated_periods += allocator->atLimit(attitude_hold ? U : thrust.U);
     if (options.on_period)
       options.on_period({.t_s = t, .fault = af.any, .fresh_measurement = fresh, .e = control.e,
                          .integral = control.integral, .U = U});
@@ -447,9 +466,12 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     // t is a sum of periods: allow its rounding (about n x eps x t, 1e-6 s after 10 h at 0.2 s).
     if (stop || t + T > sc.duration * (1.0 + 1e-9) + 1e-9) break;
 
-    // Plant: one control period under the held thrust.
-    if (auto failure = plant.advance(U, current_W, T)) {
-      stop = StopEvent{Status::Diverged, fmt::format("{} at t = {:.1f} s", *failure, t)};
+    // Plant: one control period under the held thrust, or its inner steps under the attitude hold.
+    const int substeps = attitude_hold ? attitudeSubsteps(*attitude_hold, T) : 1;
+    for (int k = 0; k < substeps && !stop; ++k) {
+      if (k > 0) U = commandNow();
+      if (auto failure = plant.advance(U, current_W, T / substeps))
+        stop = StopEvent{Status::Diverged, fmt::format("{} at t = {:.1f} s", *failure, t)};
     }
     t += T;
     const vehicle::VehicleState& next = plant.state();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "seahold/core/error.hpp"
 #include "seahold/vehicle/thrust_allocator.hpp"
 
 namespace seahold::vehicle {
@@ -33,6 +34,14 @@ core::Result<std::vector<AxisCurrentCapacity>> fossenCurrentCapacity(const Fosse
     }
   }
   return out;
+}
+
+double munkDivergenceSpeed(const FossenParams& P, int dof, double k_extra) {
+  SEAHOLD_CHECK(dof == 3 || dof == 4, "munkDivergenceSpeed: dof is 3 (roll) or 4 (pitch)");
+  const double stiffness = P.r_G_m.z() * P.W - P.r_B_m.z() * P.B + k_extra;
+  const double munk = P.added_mass(2, 2) - P.added_mass(dof == 4 ? 0 : 1, dof == 4 ? 0 : 1);
+  if (stiffness <= 0.0) return 0.0;
+  return munk > 0.0 ? std::sqrt(stiffness / munk) : INFINITY;
 }
 
 }  // namespace seahold::vehicle

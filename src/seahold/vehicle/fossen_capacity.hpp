@@ -24,4 +24,14 @@ struct AxisCurrentCapacity {
 /// Surge, sway and heave, both signs (6 rows). Fails when the thrusters cannot hover.
 core::Result<std::vector<AxisCurrentCapacity>> fossenCurrentCapacity(const FossenParams& params);
 
+/// The relative flow speed above which a level vehicle diverges in pitch (flow along x, dof 4)
+/// or in roll (flow along y, dof 3). Linearised about level at rest in a flow U, the added-mass
+/// Coriolis (Munk) moment (m_A,33 - m_A,ii) u_r w_r (Fossen 2011, 6.5; ii = 11 for pitch, 22 for
+/// roll) turns the vehicle broadside to the flow against the hydrostatic stiffness
+/// z_G W - z_B B (4.6) and any attitude stiffness k_extra (N m/rad) a controller adds:
+///   k(U) = z_G W - z_B B + k_extra - (m_A,33 - m_A,ii) U^2,  U_div = sqrt((z_G W - z_B B + k_extra) / (m_A,33 - m_A,ii)).
+/// Infinity when the heave added mass is not the larger (no divergence), 0 when the vehicle is
+/// unstable at rest. Precondition (checked): dof is 3 or 4.
+double munkDivergenceSpeed(const FossenParams& params, int dof, double k_extra = 0.0);
+
 }  // namespace seahold::vehicle
