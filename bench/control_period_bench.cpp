@@ -127,6 +127,11 @@ BENCHMARK(BM_ControlPeriodInLoop)->Unit(benchmark::kMillisecond);
 /// wrench allocation and the inverse thrust curves), on ideal points as ch6-run1.
 void BM_ControlPeriodInLoopBlueRov2Heavy(benchmark::State& state) { controlPeriodInLoop(state, "bluerov2-points"); }
 BENCHMARK(BM_ControlPeriodInLoopBlueRov2Heavy)->Unit(benchmark::kMillisecond);
+/// The same with the 50 Hz attitude hold: 10 inner steps per period, each allocated again.
+void BM_ControlPeriodInLoopBlueRov2HeavyAttitudeHold(benchmark::State& state) {
+  controlPeriodInLoop(state, "bluerov2-points-attitude-hold");
+}
+BENCHMARK(BM_ControlPeriodInLoopBlueRov2HeavyAttitudeHold)->Unit(benchmark::kMillisecond);
 
 /// R6.3 a: 176 runs of 600 s with -j 2 (wall time).
 void BM_Sweep176(benchmark::State& state) {

@@ -28,16 +28,10 @@ TEST(Bluerov2Report, QuickReportHoldsBelowThePitchDivergenceAndNotAbove) {
         EXPECT_NE(run.outcome.status, sim::Status::Held) << run.current_mps;
       }
     }
-    // With the 50 Hz attitude hold the pitch holds: held well above the visual-rate divergence
-    // (at 0.9 of capacity the 150 s quick run has not settled yet; its full 300 s run holds,
-    // FullyActuated.AnAttitudeHoldKeepsTheBlueRov2OnStationNearItsSurgeCapacity), not beyond it.
+    // With the 50 Hz attitude hold the pitch holds: held at every level below the capacity,
+    // not beyond it.
     if (run.preset == "bluerov2-points-attitude-hold") {
-      if (run.capacity_fraction <= 0.75) {
-        EXPECT_EQ(run.outcome.status, sim::Status::Held) << run.current_mps;
-      }
-      if (run.capacity_fraction > 1.0) {
-        EXPECT_NE(run.outcome.status, sim::Status::Held) << run.current_mps;
-      }
+      EXPECT_EQ(run.outcome.status == sim::Status::Held, run.capacity_fraction < 1.0) << run.current_mps;
     }
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "reproduction-bluerov2.md"));

@@ -146,6 +146,12 @@ TEST(Scenario, AttitudeHoldIsAnOptionalMapCheckedByKey) {
   EXPECT_DOUBLE_EQ(sc.control.attitude_hold->rate_hz, 25.0);
   EXPECT_EQ(sc.control.attitude_hold->Kp, Vec2(13, 12));
   EXPECT_EQ(sc.control.attitude_hold->Kd, Vec2(3, 2));
+  EXPECT_EQ(sc.control.attitude_hold->Ki, Vec2(0, 0));  // optional
+  EXPECT_EQ(loadScenario({.sets = {"control.attitude_hold={rate_hz: 50, Kp: [1, 1], Kd: [1, 1], Ki: [4, 5]}"}})
+                .control.attitude_hold->Ki,
+            Vec2(4, 5));
+  EXPECT_EQ(refusal("control:\n  attitude_hold: {rate_hz: 50, Kp: [1, 1], Kd: [1, 1], Ki: [-1, 1]}\n").key(),
+            "control.attitude_hold.Ki");
   const std::string ok = "control:\n  attitude_hold: {rate_hz: 50, Kp: [13, 13], Kd: [3, 3]}\n";
   EXPECT_NO_THROW(loadScenario({.file = writeTemp("ok.yaml", ok)}));
   EXPECT_EQ(refusal("control:\n  attitude_hold: 50\n").key(), "control.attitude_hold");

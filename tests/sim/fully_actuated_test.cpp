@@ -50,21 +50,25 @@ TEST(FullyActuated, BlueRov2HoldsOnPointsAtHalfItsSurgeCapacity) {
 }
 
 // The inner loop's moments: the law's force and yaw moment pass through; roll and pitch are
-// -Kp (angle - target) - Kd rate.
+// -Kp (angle - target) - Ki (integral so far) - Kd rate, the integral advancing by error x h.
 TEST(AttitudeHold, ReplacesOnlyTheRollAndPitchMoments) {
-  const io::AttitudeHold hold{.rate_hz = 50, .Kp = Vec2(13, 11), .Kd = Vec2(3, 2)};
+  AttitudeHoldLoop hold({.rate_hz = 50, .Kp = Vec2(13, 11), .Kd = Vec2(3, 2), .Ki = Vec2(5, 4)}, Vec2(0.02, 0.0));
   vehicle::VehicleState s;
   s.eta << 1, 2, 3, 0.1, -0.2, 0.3;
   s.nu << 0.1, 0.2, 0.3, 0.05, -0.04, 0.5;
   Vec6 tau;
   tau << 10, -5, 2, 0.7, -0.6, 0.4;
-  const Vec6 out = holdAttitude(tau, s, hold, Vec2(0.02, 0.0));
-  EXPECT_EQ(out.head<3>(), tau.head<3>());
-  EXPECT_EQ(out(5), tau(5));
-  EXPECT_NEAR(out(3), -13 * (0.1 - 0.02) - 3 * 0.05, 1e-15);
-  EXPECT_NEAR(out(4), -11 * -0.2 - 2 * -0.04, 1e-15);
-  EXPECT_EQ(attitudeSubsteps(hold, 0.2), 10);
-  EXPECT_EQ(attitudeSubsteps({.rate_hz = 4.0}, 0.2), 1);
+  const Vec6 first = hold.apply(tau, s, 0.02);
+  EXPECT_EQ(first.head<3>(), tau.head<3>());
+  EXPECT_EQ(first(5), tau(5));
+  EXPECT_NEAR(first(3), -13 * (0.1 - 0.02) - 3 * 0.05, 1e-15);  // no integral yet
+  EXPECT_NEAR(first(4), -11 * -0.2 - 2 * -0.04, 1e-15);
+  const Vec6 second = hold.apply(tau, s, 0.02);
+  EXPECT_NEAR(second(3), first(3) - 5 * 0.02 * (0.1 - 0.02), 1e-15);
+  EXPECT_NEAR(second(4), first(4) - 4 * 0.02 * -0.2, 1e-15);
+  EXPECT_NEAR(hold.integral()(0), 2 * 0.02 * 0.08, 1e-15);
+  EXPECT_EQ(hold.steps(0.2), 10);
+  EXPECT_EQ(AttitudeHoldLoop({.rate_hz = 4.0}, Vec2::Zero()).steps(0.2), 1);
 }
 
 // At 0.9 of the surge capacity the relative flow is far above the pitch divergence speed of the
@@ -88,6 +92,20 @@ TEST(FullyActuated, BlueRov2HoldsOnImagesInAShortRun) {
   ASSERT_EQ(o.status, Status::Held) << o.stop_reason;
   EXPECT_TRUE(o.on_station);
   EXPECT_GE(o.min_features, 20);
+}
+
+// In an oblique flow (-0.45, -0.3, -0.2) m/s the Munk moments (m_A,33 - m_A,11) u_r w_r and
+// (m_A,22 - m_A,33) v_r w_r are steady, about 1.1 and 0.7 N m: the hold's K_P alone leaves a
+// tilt of several degrees (moment / (K_P + z_B B), 14.3 N m/rad), its integral takes it out.
+TEST(FullyActuated, TheAttitudeHoldsIntegralTakesOutTheTiltOfAnObliqueFlow) {
+  const std::string oblique = "current=[-0.45,-0.3,-0.2]";
+  const Outcome p_only = runScenario(preset("bluerov2-points-attitude-hold", {oblique, "control.attitude_hold.Ki=[0,0]"}));
+  ASSERT_EQ(p_only.status, Status::Held) << p_only.stop_reason;
+  EXPECT_GT(p_only.final_orientation_error_deg.value().head<2>().norm(), 2.0);
+  const Outcome pi = runScenario(preset("bluerov2-points-attitude-hold", {oblique}));
+  ASSERT_EQ(pi.status, Status::Held) << pi.stop_reason;
+  EXPECT_LT(pi.final_orientation_error_deg.value().head<2>().norm(), 0.05);
+  EXPECT_TRUE(pi.on_station);
 }
 
 }  // namespace

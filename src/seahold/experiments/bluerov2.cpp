@@ -20,6 +20,15 @@ sim::Outcome run(const std::string& preset, std::vector<std::string> sets, bool 
   return sim::runScenario(io::loadScenario({.preset = preset, .sets = std::move(sets)}));
 }
 
+/// --set expressions that carry a scenario's gains and attitude hold onto another preset.
+std::vector<std::string> controlSets(const io::ControlConfig& c) {
+  auto list = [](const auto& v) { return fmt::format("[{}]", fmt::join(v.data(), v.data() + v.size(), ", ")); };
+  const io::AttitudeHold& h = c.attitude_hold.value();
+  return {"control.Kp=" + list(c.Kp), "control.Kd=" + list(c.Kd), "control.Ki=" + list(c.Ki),
+          fmt::format("control.attitude_hold={{rate_hz: {}, Kp: {}, Kd: {}, Ki: {}}}", h.rate_hz, list(h.Kp),
+                      list(h.Kd), list(h.Ki))};
+}
+
 std::string residualMm(const sim::Outcome& o) {
   return o.final_position_error_m ? fmt::format("{:.1f}", 1000.0 * o.final_position_error_m->norm()) : "-";
 }
@@ -43,6 +52,7 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
   auto capacity = vehicle::fossenCurrentCapacity(fossen->params());
   SEAHOLD_CHECK(static_cast<bool>(capacity), "the BlueROV2 hovers: " + std::string(capacity.message()));
   rep.capacity = *capacity;
+  const io::ControlConfig hold_control = io::loadScenario({.preset = "bluerov2-points-attitude-hold"}).control;
   double surge = 0.0;  // a current against the nose: along -x
   for (const auto& c : rep.capacity)
     if (c.dof == 0 && c.sign < 0) surge = c.speed_mps;
@@ -58,6 +68,12 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
   if (!opt.quick) {
     rep.images.push_back({"BlueROV2 Heavy", "bluerov2-2.5d-images", 0, 0, run("bluerov2-2.5d-images", {}, false)});
     rep.images.push_back({"ANGUS 003", "angus-2.5d-images", 0, 0, run("angus-2.5d-images", {}, false)});
+    // The BlueROV2 on images near its surge capacity, with bluerov2-points-attitude-hold's control.
+    const double f = 0.9, v = f * surge;
+    std::vector<std::string> sets = controlSets(hold_control);
+    sets.push_back(fmt::format("current=[{:.4f},0,0]", -v));
+    rep.images.push_back({"BlueROV2 Heavy + attitude hold", "bluerov2-2.5d-images", v, f,
+                          run("bluerov2-2.5d-images", std::move(sets), false)});
   }
 
   std::string md = "## BlueROV2 Heavy beside ANGUS 003\n\n";
@@ -70,7 +86,7 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
                       c.max_force_N, c.speed_mps);
   // The preset's proportional attitude gains add stiffness against the Munk moment.
   const io::Scenario points = io::loadScenario({.preset = "bluerov2-points"});
-  const double hold_kp = io::loadScenario({.preset = "bluerov2-points-attitude-hold"}).control.attitude_hold.value().Kp(1);
+  const double hold_kp = hold_control.attitude_hold->Kp(1);
   rep.pitch_divergence_mps = vehicle::munkDivergenceSpeed(fossen->params(), 4);
   rep.pitch_divergence_with_law_mps = vehicle::munkDivergenceSpeed(fossen->params(), 4, points.control.Kp(4));
   md += fmt::format(
@@ -94,15 +110,18 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
   md += header;
   for (const auto& r : rep.points) md += row(r);
   if (!rep.images.empty()) {
-    md += "\nRendered gravel 3 m below, tracker in the loop, each preset's current (-0.2, -0.1, -0.1) m/s "
-          ":\n\n" + header;
+    md += "\nRendered gravel 3 m below, tracker in the loop, each preset's current (-0.2, -0.1, -0.1) m/s, "
+          "and the BlueROV2 with bluerov2-points-attitude-hold's gains and hold in a surge current at 0.9 of its "
+          "capacity:\n\n" +
+          header;
     for (const auto& r : rep.images) md += row(r);
   }
   md += "\nThe runs that are not held:\n\n";
-  for (const auto& r : rep.points)
-    if (r.outcome.status != sim::Status::Held)
-      md += fmt::format("- {}, {:.2f} of capacity: {}: {}\n", r.vehicle, r.capacity_fraction,
-                        sim::toString(r.outcome.status), r.outcome.stop_reason);
+  for (const auto* runs : {&rep.points, &rep.images})
+    for (const auto& r : *runs)
+      if (r.outcome.status != sim::Status::Held)
+        md += fmt::format("- {}, {:.2f} of capacity: {}: {}\n", r.vehicle, r.capacity_fraction,
+                          sim::toString(r.outcome.status), r.outcome.stop_reason);
   md += fmt::format("\n`seahold reproduce bluerov2{}`\n", opt.quick ? " --quick" : "");
   rep.markdown = md;
   io::writeFileAtomically(opt.out_dir / "reproduction-bluerov2.md", md);

@@ -233,18 +233,19 @@ Scenario loadScenario(const ScenarioRequest& request) {
   c.saturation = r.boolean("control.saturation");
   if (!lookup(tree.root, "control.integral_limit").IsNull()) c.integral_limit = r.positive("control.integral_limit");
   if (const YAML::Node n = r.node("control.attitude_hold"); !n.IsNull()) {
-    r.checkKeys(n, "control.attitude_hold", {"rate_hz", "Kp", "Kd"});
+    r.checkKeys(n, "control.attitude_hold", {"rate_hz", "Kp", "Kd", "Ki"});
     AttitudeHold& h = c.attitude_hold.emplace();
     h.rate_hz = r.positive("control.attitude_hold.rate_hz");
     // At least one sub-step per period, none shorter than the integration step (read below).
     if (h.rate_hz * c.Ts < 1.0 - 1e-9)
       r.fail("control.attitude_hold.rate_hz", numberText(h.rate_hz),
              "at least one inner step per control period (>= 1 / control.Ts = " + numberText(1.0 / c.Ts) + " Hz)");
-    for (const char* gain : {"Kp", "Kd"}) {
+    for (auto [gain, value] : {std::pair{"Kp", &h.Kp}, {"Kd", &h.Kd}, {"Ki", &h.Ki}}) {
       const std::string key = std::string("control.attitude_hold.") + gain;
+      if (gain[1] == 'i' && !n["Ki"]) continue;  // optional
       const auto v = r.numbers(key, 2);
       if (!(v[0] >= 0.0 && v[1] >= 0.0)) r.fail(key, numberText(std::min(v[0], v[1])), "two gains >= 0 (roll, pitch)");
-      (gain[1] == 'p' ? h.Kp : h.Kd) = Vec2(v[0], v[1]);
+      *value = Vec2(v[0], v[1]);
     }
   }
   const std::string est = r.text("control.estimator");

@@ -49,6 +49,7 @@ struct AttitudeHold {
   double rate_hz = 50.0;
   Vec2 Kp = Vec2::Zero();  ///< roll, pitch: N m/rad
   Vec2 Kd = Vec2::Zero();  ///< roll, pitch: N m s/rad
+  Vec2 Ki = Vec2::Zero();  ///< roll, pitch: N m/(rad s); optional, 0 by default
 };
 
 struct ControlConfig {

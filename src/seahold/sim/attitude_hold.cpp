@@ -5,16 +5,17 @@
 
 namespace seahold::sim {
 
-Vec6 holdAttitude(const Vec6& tau, const vehicle::VehicleState& state, const io::AttitudeHold& hold,
-                  const Vec2& target_rad) {
+Vec6 AttitudeHoldLoop::apply(const Vec6& tau, const vehicle::VehicleState& state, double h) {
+  const Vec2 error = state.eta.segment<2>(3) - target_;  // roll, pitch (dof 3, 4)
   Vec6 out = tau;
-  for (int i = 0; i < 2; ++i)  // roll (dof 3) and pitch (dof 4)
-    out(3 + i) = -hold.Kp(i) * (state.eta(3 + i) - target_rad(i)) - hold.Kd(i) * state.nu(3 + i);
+  out.segment<2>(3) = -(gains_.Kp.cwiseProduct(error) + gains_.Ki.cwiseProduct(integral_) +
+                        gains_.Kd.cwiseProduct(state.nu.segment<2>(3)));
+  integral_ += h * error;
   return out;
 }
 
-int attitudeSubsteps(const io::AttitudeHold& hold, double T_s) {
-  return std::max(1, static_cast<int>(std::lround(hold.rate_hz * T_s)));
+int AttitudeHoldLoop::steps(double T_s) const {
+  return std::max(1, static_cast<int>(std::lround(gains_.rate_hz * T_s)));
 }
 
 }  // namespace seahold::sim

@@ -13,6 +13,13 @@ servo::TwoHalfDMeasurement twoHalfDMeasurement(const geometry::PlanarMotionEstim
           .Z_ratio = est.Z_ratio};
 }
 
+core::Result<servo::TwoHalfDTask> twoHalfDTaskOf(const LawInputs& in, servo::TaskOptions options) {
+  options.d_star *= in.dstar_factor;
+  auto task = servo::twoHalfDTask(twoHalfDMeasurement(*in.est), options);  // (6.14)
+  if (!task) return core::fail(task.failure(), "task function undefined: " + std::string(task.message()));
+  return task;
+}
+
 namespace {
 
 const LawEntry& schemeLaw(const io::Scenario& sc) {

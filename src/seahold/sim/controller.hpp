@@ -17,6 +17,10 @@ namespace seahold::sim {
 /// The 2 1/2 D measurement (6.6), (6.13) of a planar-motion estimate.
 servo::TwoHalfDMeasurement twoHalfDMeasurement(const geometry::PlanarMotionEstimate& est);
 
+/// The 2 1/2 D task (6.14) of a period's estimate (in.est, not null), d* scaled by the dstar
+/// fault's factor; a failure says the task function is undefined and why.
+core::Result<servo::TwoHalfDTask> twoHalfDTaskOf(const LawInputs& in, servo::TaskOptions options);
+
 class Controller {
  public:
   /// Precondition: the scheme is registered (the scenario loader accepts only registered names;

@@ -167,7 +167,8 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     throw InputError(sc.name, "control.attitude_hold", "(set)",
                      fmt::format("null for {}: the inner attitude loop replaces the roll and pitch moments of a "
                                  "body-wrench law (2.5d-6dof on a fossen vehicle)", io::toString(ctl.scheme)));
-  const Vec2 attitude_target = sc.eta0.segment<2>(3);
+  std::optional<AttitudeHoldLoop> hold_loop;
+  if (attitude_hold) hold_loop.emplace(*attitude_hold, sc.eta0.segment<2>(3));
   const Eigen::Index n_thrusters = static_cast<Eigen::Index>(model->thrusterNames().size());
   const bool tracked = sc.sensor == io::Sensor::Images;
 
@@ -418,16 +419,18 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
     pending.push_back({thrust.U, control.wrench});
     const Command acting = pending.front();  // the command of `delay` periods ago acts now
     pending.pop_front();
-    // The thrusters' commands now: the law's, or its wrench with the inner loop's roll and pitch.
+    // The thrusters' commands for the next h seconds: the law's, or its wrench with the inner
+    // loop's roll and pitch (one call per inner step).
+    const double T = plant.nextPeriod(af.jitter);
+    const int steps = hold_loop ? hold_loop->steps(T) : 1;
     auto commandNow = [&] {
       vehicle::ThrusterVector U =
-          attitude_hold ? allocator->commandWrench(holdAttitude(acting.wrench, plant.state(), *attitude_hold, attitude_target)).U
-                        : acting.U;
+          hold_loop ? allocator->commandWrench(hold_loop->apply(acting.wrench, plant.state(), T / steps)).U : acting.U;
       if (af.thruster_stuck) U[0] = *af.thruster_stuck;  // the port thruster
       return U;
     };
     vehicle::ThrusterVector U = commandNow();
-    saturated_periods += allocator->atLimit(attitude_hold ? U : thrust.U);
+    saturated_periods += allocator->atLimit(hold_loop ? U : thrust.U);
     if (options.on_period)
       options.on_period({.t_s = t, .fault = af.any, .fresh_measurement = fresh, .e = control.e,
                          .integral = control.integral, .U = U});
@@ -462,15 +465,13 @@ Outcome runScenario(const io::Scenario& sc, const RunOptions& options) {
       }
     }
     timer.emplace(prof, Stage::Integrate);
-    const double T = plant.nextPeriod(af.jitter);
     // t is a sum of periods: allow its rounding (about n x eps x t, 1e-6 s after 10 h at 0.2 s).
     if (stop || t + T > sc.duration * (1.0 + 1e-9) + 1e-9) break;
 
     // Plant: one control period under the held thrust, or its inner steps under the attitude hold.
-    const int substeps = attitude_hold ? attitudeSubsteps(*attitude_hold, T) : 1;
-    for (int k = 0; k < substeps && !stop; ++k) {
+    for (int k = 0; k < steps && !stop; ++k) {
       if (k > 0) U = commandNow();
-      if (auto failure = plant.advance(U, current_W, T / substeps))
+      if (auto failure = plant.advance(U, current_W, T / steps))
         stop = StopEvent{Status::Diverged, fmt::format("{} at t = {:.1f} s", *failure, t)};
     }
     t += T;

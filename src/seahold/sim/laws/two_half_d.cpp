@@ -26,10 +26,8 @@ class ReducedTwoHalfDLaw final : public ControlLaw {
       : task_options_{.variant = variant, .d_star = c.dstar}, reduced_(reducedOptions(c)) {}
 
   core::Result<ControlOutput> update(const LawInputs& in) override {
-    servo::TaskOptions task_options = task_options_;
-    task_options.d_star *= in.dstar_factor;
-    auto task = servo::twoHalfDTask(twoHalfDMeasurement(*in.est), task_options);  // (6.14)
-    if (!task) return core::fail(task.failure(), "task function undefined: " + std::string(task.message()));
+    auto task = twoHalfDTaskOf(in, task_options_);
+    if (!task) return core::fail(task.failure(), std::string(task.message()));
     auto cmd = reduced_.update(*task);  // (6.26)
     if (!cmd) return core::fail(cmd.failure(), "reduced law undefined: " + std::string(cmd.message()));
     ControlOutput out;

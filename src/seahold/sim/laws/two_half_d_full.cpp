@@ -14,10 +14,8 @@ class FullTwoHalfDLaw final : public ControlLaw {
       : task_options_{.variant = servo::TaskVariant::thesis, .d_star = c.dstar}, Kp_(c.Kp), lambda_(c.lambda) {}
 
   core::Result<ControlOutput> update(const LawInputs& in) override {
-    servo::TaskOptions task_options = task_options_;
-    task_options.d_star *= in.dstar_factor;
-    auto task = servo::twoHalfDTask(twoHalfDMeasurement(*in.est), task_options);  // (6.14)
-    if (!task) return core::fail(task.failure(), "task function undefined: " + std::string(task.message()));
+    auto task = twoHalfDTaskOf(in, task_options_);
+    if (!task) return core::fail(task.failure(), std::string(task.message()));
     auto cmd = servo::proportionalLaw(*task, Kp_, lambda_);
     if (!cmd) return core::fail(cmd.failure(), "6-d.o.f. law undefined: " + std::string(cmd.message()));
     ControlOutput out;
