@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "../io/temp_file.hpp"
 #include "seahold/io/vehicle_file.hpp"
 #include "seahold/sim/attitude_hold.hpp"
 #include "seahold/sim/run.hpp"
@@ -106,6 +107,42 @@ TEST(FullyActuated, TheAttitudeHoldsIntegralTakesOutTheTiltOfAnObliqueFlow) {
   ASSERT_EQ(pi.status, Status::Held) << pi.stop_reason;
   EXPECT_LT(pi.final_orientation_error_deg.value().head<2>().norm(), 0.05);
   EXPECT_TRUE(pi.on_station);
+}
+
+// A third vehicle is a data file only: the README's example, a standard (6-thruster) BlueROV2
+// whose two side-mounted vertical thrusters cannot pitch it (`underactuated: [pitch]`), is held
+// by the same 2.5d-6dof law through its own allocation; its pitch is left to its hydrostatic
+// stiffness.
+TEST(FullyActuated, AThirdVehicleFromAFileIsHeldWithItsPitchUnactuated) {
+  const std::string file = R"(model: fossen
+name: BlueROV2
+mass_kg: 11.5
+volume_m3: 0.0115
+rho_kgpm3: 1000
+g_mps2: 9.82
+inertia_kgm2: [0.21, 0.245, 0.245]
+r_G_m: [0, 0, 0]
+r_B_m: [0, 0, -0.02]
+added_mass: [5.5, 12.7, 14.57, 0.12, 0.12, 0.12]
+linear_damping: [4.03, 6.22, 5.18, 0.07, 0.07, 0.07]
+quadratic_damping: [18.18, 21.66, 36.99, 1.55, 1.55, 1.55]
+thruster_curves:
+  t200: {odd_polynomial: [8.9, 176.0, -404.1, 389.9, -140.3], command_range: [-0.97, 0.97], samples: 195}
+thrusters:
+  - {name: front_right, position_m: [ 0.156,  0.111, 0], direction: [1, -1, 0], curve: t200}
+  - {name: front_left,  position_m: [ 0.156, -0.111, 0], direction: [1,  1, 0], curve: t200}
+  - {name: rear_right,  position_m: [-0.156,  0.111, 0], direction: [-1, -1, 0], curve: t200}
+  - {name: rear_left,   position_m: [-0.156, -0.111, 0], direction: [-1,  1, 0], curve: t200}
+  - {name: vert_right,  position_m: [0,  0.111, 0], direction: [0, 0, -1], curve: t200}
+  - {name: vert_left,   position_m: [0, -0.111, 0], direction: [0, 0, -1], curve: t200}
+underactuated: [pitch]
+)";
+  const auto path = testing::writeTempFile("fully-actuated", "bluerov2-standard.yaml", file);
+  const Outcome o = runScenario(preset("bluerov2-points", {"vehicle=" + path.string()}));
+  ASSERT_EQ(o.status, Status::Held) << o.stop_reason;
+  EXPECT_LT(o.final_position_error_m.value().norm(), 0.05);
+  EXPECT_LT(std::abs(o.final_orientation_error_deg.value()(0)), 0.5);  // roll is actuated
+  std::filesystem::remove_all(path.parent_path());
 }
 
 }  // namespace
