@@ -197,11 +197,9 @@ class ThreadExecutor final : public SweepExecutor {
   int jobs_;
 };
 
-SweepResult interruptedResult(SweepResult result, std::size_t points, const std::filesystem::path& out_dir,
-                              const char* stage) {
+SweepResult interruptedResult(SweepResult result, const std::filesystem::path& out_dir, const char* stage) {
   int finished = 0, in_shard = 0;
   for (const auto& r : result.runs) finished += r.finished, in_shard += r.in_shard;
-  (void)points;
   result.interrupted = true;
   result.brief = fmt::format("sweep interrupted while {}: {} of {} runs finished", stage, finished, in_shard);
   if (!out_dir.empty() && finished > 0)
@@ -244,7 +242,7 @@ SweepResult runSweep(const SweepSpec& spec, const std::filesystem::path& out_dir
   // resolved scenarios is not kept in memory). SIGINT is checked between loads.
   const io::Scenario base = io::loadScenario(spec.base);
   for (const auto& p : points) {
-    if (stopped(spec)) return interruptedResult(std::move(result), points.size(), {}, "loading the scenarios");
+    if (stopped(spec)) return interruptedResult(std::move(result), {}, "loading the scenarios");
     (void)io::loadScenario(pointRequest(spec, p));
   }
 
@@ -271,7 +269,7 @@ SweepResult runSweep(const SweepSpec& spec, const std::filesystem::path& out_dir
                        "the sweep.json that says which sweep the folder's results belong to (the folder holds "
                        "results without it, so they cannot be resumed safely)");
     }
-    if (stopped(spec)) return interruptedResult(std::move(result), points.size(), {}, "reading earlier results");
+    if (stopped(spec)) return interruptedResult(std::move(result), {}, "reading earlier results");
     std::map<std::string, std::size_t> index;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (!result.runs[i].in_shard) continue;
@@ -341,7 +339,7 @@ SweepResult runSweep(const SweepSpec& spec, const std::filesystem::path& out_dir
   for (const auto& r : result.runs)
     if (r.finished) ++finished, ++counts[r.cells[status_col]];
   if (stopped(spec) || finished < in_shard)
-    return interruptedResult(std::move(result), points.size(), out_dir, "running");
+    return interruptedResult(std::move(result), out_dir, "running");
 
   if (!out_dir.empty()) {
     // Complete: results.csv in grid order (an earlier complete one is replaced only now), then
@@ -353,7 +351,7 @@ SweepResult runSweep(const SweepSpec& spec, const std::filesystem::path& out_dir
       if (!r.in_shard) continue;
       if (++written % 1024 == 0 && stopped(spec)) {
         csv.discard();
-        return interruptedResult(std::move(result), points.size(), out_dir, "writing results.csv");
+        return interruptedResult(std::move(result), out_dir, "writing results.csv");
       }
       csv.rowText(r.cells);
     }
