@@ -32,10 +32,7 @@ struct RunArgs {
 };
 
 void runCommand(const RunArgs& a) {
-  io::ScenarioRequest req;
-  if (!a.scenario_file.empty()) req.file = a.scenario_file;
-  else req.preset = a.preset.empty() ? kDefaultPreset : a.preset;
-  req.sets = a.sets;
+  const io::ScenarioRequest req = scenarioRequest(a.scenario_file, a.preset, a.sets, kDefaultPreset);
   const io::Scenario sc = io::loadScenario(req);
 
   const std::string source = a.scenario_file.empty() ? "preset " + *req.preset : a.scenario_file;

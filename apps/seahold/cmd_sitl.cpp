@@ -33,11 +33,7 @@ struct SitlArgs {
 };
 
 void sitlCommand(const SitlArgs& a) {
-  io::ScenarioRequest req;
-  if (!a.scenario_file.empty()) req.file = a.scenario_file;
-  else req.preset = a.preset.empty() ? "angus-2.5d-images" : a.preset;
-  req.sets = a.sets;
-  const io::Scenario sc = io::loadScenario(req);
+  const io::Scenario sc = io::loadScenario(scenarioRequest(a.scenario_file, a.preset, a.sets, "angus-2.5d-images"));
 
   sitl::SitlOptions opt;
   const auto listen = sitl::parseEndpoint(a.bind + ":" + std::to_string(a.port));

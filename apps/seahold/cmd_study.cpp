@@ -25,10 +25,7 @@ struct StudyArgs {
 
 void studyCommand(const StudyArgs& a) {
   experiments::StudySpec spec;
-  if (!a.scenario_file.empty()) spec.base.file = a.scenario_file;
-  else if (!a.preset.empty()) spec.base.preset = a.preset;
-  else throw InputError("command line", "scenario", "", "a scenario file or --preset NAME");
-  spec.base.sets = a.sets;
+  spec.base = scenarioRequest(a.scenario_file, a.preset, a.sets);
   spec.runs = a.runs;
   spec.jobs = a.jobs;
   spec.stop = &stopRequested();

@@ -61,12 +61,9 @@ void parseShard(const std::string& text, experiments::SweepSpec& spec) {
 
 void sweepCommand(const SweepArgs& a) {
   experiments::SweepSpec spec;
-  if (!a.scenario_file.empty()) spec.base.file = a.scenario_file;
-  else if (!a.preset.empty()) spec.base.preset = a.preset;
-  else throw InputError("command line", "scenario", "", "a scenario file or --preset NAME");
+  spec.base = scenarioRequest(a.scenario_file, a.preset, a.sets);
   if (a.grid.empty()) throw InputError("command line", "--grid", "", "at least one --grid key=start:stop:step");
   if (a.out.empty()) throw InputError("command line", "--out", "", "an output folder (--out DIR)");
-  spec.base.sets = a.sets;
   for (const auto& g : a.grid) spec.axes.push_back(experiments::parseGridAxis(g));
   spec.jobs = a.jobs;
   spec.stop = &stopRequested();

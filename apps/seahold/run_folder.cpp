@@ -21,6 +21,17 @@ extern char** environ;
 
 namespace seahold::app {
 
+io::ScenarioRequest scenarioRequest(const std::string& file, const std::string& preset,
+                                    const std::vector<std::string>& sets, const std::string& default_preset) {
+  io::ScenarioRequest req;
+  if (!file.empty()) req.file = file;
+  else if (!preset.empty()) req.preset = preset;
+  else if (!default_preset.empty()) req.preset = default_preset;
+  else throw InputError("command line", "scenario", "", "a scenario file or --preset NAME");
+  req.sets = sets;
+  return req;
+}
+
 namespace fs = std::filesystem;
 
 namespace {

@@ -1,10 +1,18 @@
 #pragma once
-// Run folders: naming, claiming (lock, refusal or clean-up of an earlier run) and figures.
+// Run folders: naming, claiming (lock, refusal or clean-up of an earlier run) and figures; and the
+// scenario a command names.
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "seahold/io/scenario.hpp"
+
 namespace seahold::app {
+
+/// The scenario a command names: its scenario file, else --preset, else default_preset (empty:
+/// refused with InputError, exit 2, "a scenario file or --preset NAME"); then its --set expressions.
+io::ScenarioRequest scenarioRequest(const std::string& file, const std::string& preset,
+                                    const std::vector<std::string>& sets, const std::string& default_preset = "");
 
 /// Throws InputError (exit 2) unless name can be one file-name component: 1 to 128 bytes, no
 /// '/', '\', "..", NUL or other control characters. `source` names where it came from.
