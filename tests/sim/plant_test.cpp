@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "seahold/io/scenario.hpp"
+#include "seahold/io/vehicle_file.hpp"
+#include "seahold/vehicle/fossen_model.hpp"
 #include "seahold/vehicle/surge_sway_model.hpp"
 
 namespace seahold::sim {
@@ -138,6 +141,41 @@ TEST(Plant, OnTheRigTheCameraRidesLevelOnTheRobotAndStaysPutAtRest) {
   EXPECT_GT(alone.state().eta[0], 0.5);
   EXPECT_LT(worst, 0.01);
   EXPECT_EQ(plant.state().eta.tail<3>(), Vec3::Zero());
+}
+
+// The optional thruster lag (thruster_set.hpp): from rest under a constant command U the
+// acting command is U (1 - e^(-t / tau)) at the end of every step, whatever the steps; a
+// thruster without a lag takes U at once. The vehicle then gains less speed than without the
+// lag, and long after it the same steady speed.
+TEST(Plant, LaggingThrustersApproachTheirCommandExponentially) {
+  const io::Scenario sc = io::loadScenario({.preset = "bluerov2-points", .sets = {"current=[0,0,0]"}});
+  auto params = std::get<vehicle::FossenParams>(io::readVehicleFile(sc.vehicle_file).params);
+  const vehicle::FossenModel prompt(params);
+  const double tau = 0.15;
+  for (int i = 0; i < 4; ++i) params.thrusters.thrusters[i].time_constant_s = tau;  // the horizontal ones
+  const vehicle::FossenModel lagging(params);
+  EXPECT_EQ(prompt.commandTimeConstants().size(), 0);
+  ASSERT_EQ(lagging.commandTimeConstants().size(), 8);
+
+  Eigen::VectorXd U(8);
+  U << 0.5, 0.5, -0.5, -0.5, 0.2, 0.2, 0.2, 0.2;  // surge ahead, some heave
+  Plant fast(sc, prompt), slow(sc, lagging);
+  double t = 0.0;
+  for (const double T : {0.2, 0.13, 0.2, 0.05}) {
+    ASSERT_FALSE(fast.advance(U, Vec3::Zero(), T).has_value());
+    ASSERT_FALSE(slow.advance(U, Vec3::Zero(), T).has_value());
+    t += T;
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(slow.actingCommands()(i), U(i) * (1.0 - std::exp(-t / tau)), 1e-12);
+    for (int i = 4; i < 8; ++i) EXPECT_EQ(slow.actingCommands()(i), U(i));
+    EXPECT_EQ(fast.actingCommands(), U);
+    EXPECT_LT(slow.state().nu(0), fast.state().nu(0));
+  }
+  // Long after the lag (60 s = 400 tau) both move at the speed where drag balances the same thrust.
+  ASSERT_FALSE(fast.advance(U, Vec3::Zero(), 60.0).has_value());
+  ASSERT_FALSE(slow.advance(U, Vec3::Zero(), 60.0).has_value());
+  EXPECT_GT(fast.state().nu(0), 0.3);
+  EXPECT_NEAR(slow.state().nu.head<3>().norm(), fast.state().nu.head<3>().norm(), 1e-6);
+  EXPECT_NEAR(slow.state().nu(0), fast.state().nu(0), 1e-6);
 }
 
 }  // namespace

@@ -108,6 +108,13 @@ TEST_F(VehicleFileTest, LoadsAFossenFileAndRefusesItsBadInputs) {
   EXPECT_NO_THROW(readVehicleFile(write(bluerovWith("x^", ""))));
   // A thruster direction of zero length.
   expectRefused(bluerovWith("direction: \\[0, 0, -1\\]", "direction: [0, 0, 0]"), "thrusters[4].direction");
+  // The optional first-order lag: read per thruster, in [0, 10] s.
+  const auto lagged = readVehicleFile(write(bluerovWith("curve: t200_fit\\}", "curve: t200_fit, time_constant_s: 0.1}")));
+  const auto& lagged_thrusters = std::get<vehicle::FossenParams>(lagged.params).thrusters.thrusters;
+  EXPECT_DOUBLE_EQ(lagged_thrusters[0].time_constant_s, 0.1);
+  EXPECT_DOUBLE_EQ(lagged_thrusters[7].time_constant_s, 0.0);  // absent: none
+  expectRefused(bluerovWith("curve: t200_fit\\}", "curve: t200_fit, time_constant_s: -0.1}"), "thrusters[0].time_constant_s");
+  expectRefused(bluerovWith("curve: t200_fit\\}", "curve: t200_fit, time_constant_s: .nan}"), "thrusters[0].time_constant_s");
   // The paper's polynomial over [-1, 1] is not monotonic (F'(V) = 0 at |V| = 0.9717).
   expectRefused(bluerovWith("command_range: \\[-0.97, 0.97\\]", "command_range: [-1, 1]"),
                 "thruster_curves.t200_fit.odd_polynomial.thrust[1]");

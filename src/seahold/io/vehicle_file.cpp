@@ -241,7 +241,7 @@ vehicle::FossenParams readFossen(const Reader& in, const std::filesystem::path& 
   if (!list.IsSequence() || list.size() == 0) in.fail("thrusters", Reader::text(list), "a non-empty list of thrusters");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const Reader t = in.sub(list[i], "thrusters[" + std::to_string(i) + "]");
-    t.allowOnly({"name", "position_m", "direction", "curve"});
+    t.allowOnly({"name", "position_m", "direction", "curve", "time_constant_s"});
     vehicle::Thruster th;
     th.name = t.string("name", true);
     th.position_m = t.vector3("position_m");
@@ -256,6 +256,7 @@ vehicle::FossenParams readFossen(const Reader& in, const std::filesystem::path& 
       t.fail("curve", curve, "one of the thruster_curves: " + known + " (one curve per thruster)");
     }
     th.curve = it->second;
+    if (t.has("time_constant_s")) th.time_constant_s = t.number("time_constant_s");
     p.thrusters.thrusters.push_back(std::move(th));
   }
   if (in.has("underactuated")) {

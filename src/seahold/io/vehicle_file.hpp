@@ -21,7 +21,9 @@
 //                        {odd_polynomial: [a1, a3, a5, ...], command_range: [lo, hi], samples: n}
 //                        | {file: <thrust-curve file, relative to this file>};
 //                      thrusters: a list of {name, position_m, direction (normalised on
-//                        reading; zero length refused), curve (a name in thruster_curves)};
+//                        reading; zero length refused), curve (a name in thruster_curves),
+//                        time_constant_s (optional, [0, 10] s: a first-order lag of the
+//                        command, sim/plant.hpp; 0 or absent: none)};
 //                      underactuated: [d.o.f. names] (optional): the d.o.f. the thrusters are
 //                        declared unable to produce; any other lost d.o.f. is refused.
 // Thrust-curve files (data/thrusters/*.yaml): name, description, command_unit (text), table.

@@ -32,14 +32,23 @@ class Plant {
   /// fault of severity s, on either plant: max(h, N(213 ms, (115 ms s)^2)), h the integration
   /// step (the thesis's measured periods, R2.4), from the scenario's "fault.jitter" stream.
   double nextPeriod(std::optional<double> jitter_severity = std::nullopt);
-  /// Advances one period; a failure (non-finite state, a rig end limit) is returned as a sentence.
+  /// Advances T_s under the commands U; a failure (non-finite state, a rig end limit) is returned
+  /// as a sentence. A vehicle whose thrusters lag (VehicleModel::commandTimeConstants) is
+  /// advanced one integration step h at a time, each under the mean over the step of the
+  /// exponential approach of the acting commands to U,
+  ///   U_a(t + s) = U + (U_a(t) - U) e^(-s / tau_i),   mean over h: U + (U_a - U) tau_i / h (1 - e^(-h / tau_i)),
+  /// exact for the impulse of a thrust linear in the command.
   std::optional<std::string> advance(const vehicle::ThrusterVector& U, const Vec3& Vc_W, double T_s);
+  /// The commands acting on the thrusters now: those last given, or their lagged values.
+  const vehicle::ThrusterVector& actingCommands() const { return acting_; }
 
  private:
   const io::Scenario& scenario_;
   const vehicle::VehicleModel& model_;
   std::unique_ptr<rig::RigEmulation> rig_;
   vehicle::VehicleState state_;
+  Eigen::VectorXd time_constants_;  ///< empty: the commands act at once
+  vehicle::ThrusterVector acting_;
   Rng jitter_rng_;
   void syncFromRig();
 };

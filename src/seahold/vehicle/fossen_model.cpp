@@ -109,4 +109,12 @@ Vec6 FossenModel::nuDot(const Vec6& eta, const Vec6& nu, const Vec3& Vc_W, const
   return nuDotForWrench(eta, nu, Vc_W, T_ * params_.thrusters.thrusts(U));
 }
 
+Eigen::VectorXd FossenModel::commandTimeConstants() const {
+  const auto& th = params_.thrusters.thrusters;
+  Eigen::VectorXd tau(static_cast<Eigen::Index>(th.size()));
+  for (std::size_t i = 0; i < th.size(); ++i) tau(static_cast<Eigen::Index>(i)) = th[i].time_constant_s;
+  if (!(tau.array() > 0.0).any()) return {};
+  return tau;
+}
+
 }  // namespace seahold::vehicle

@@ -68,6 +68,7 @@ class FossenModel final : public VehicleModel {
   const std::vector<std::string>& thrusterNames() const override { return names_; }
   std::string name() const override { return name_; }
   std::string kind() const override { return "fossen"; }
+  Eigen::VectorXd commandTimeConstants() const override;
 
   const FossenParams& params() const { return params_; }
   const AllocationMatrix& allocationMatrix() const { return T_; }

@@ -48,6 +48,8 @@ std::optional<ParameterProblem> ThrusterSet::validate() const {
     if (!t.direction.allFinite() || !(t.direction.norm() > 1e-9))
       return ParameterProblem{key + ".direction", str(t.direction), "a direction of non-zero length"};
     if (auto p = t.curve.validate(key + ".curve")) return p;
+    if (!(t.time_constant_s >= 0.0 && t.time_constant_s <= 10.0))
+      return ParameterProblem{key + ".time_constant_s", std::to_string(t.time_constant_s), "a lag in [0, 10] s"};
   }
   for (int d : underactuated)
     if (d < 0 || d > 5) return ParameterProblem{"underactuated", std::to_string(d), "d.o.f. names: surge sway heave roll pitch yaw"};

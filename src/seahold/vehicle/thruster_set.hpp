@@ -22,6 +22,9 @@ struct Thruster {
   Vec3 position_m = Vec3::Zero();  ///< r_i, body frame
   Vec3 direction = Vec3::UnitX();  ///< d_i, unit, body frame (the direction of positive thrust)
   ThrustCurve curve;
+  /// First-order lag of the command (the motor's speed response), s: the command acting
+  /// approaches the one given as dU/dt = (U_given - U) / time_constant_s. 0: none.
+  double time_constant_s = 0.0;
 };
 
 /// The d.o.f. names in the order of tau = [X Y Z K M N]: surge sway heave roll pitch yaw.

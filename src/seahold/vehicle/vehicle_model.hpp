@@ -50,6 +50,10 @@ class VehicleModel {
 
   /// The model kind as written in vehicle files: "six_dof", "surge_sway" or "fossen".
   virtual std::string kind() const = 0;
+
+  /// Per thruster, the first-order lag of its command in s (thruster_set.hpp), in the order of
+  /// U; empty when no thruster lags (the ANGUS kinds: the thesis's thrusters act at once).
+  virtual Eigen::VectorXd commandTimeConstants() const { return {}; }
 };
 
 /// ANGUS 003's thruster names, the order of its U: port, starboard, gamma, alpha.
