@@ -95,10 +95,13 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
       "(vehicle/fossen_capacity.hpp, munkDivergenceSpeed): the free BlueROV2 diverges in pitch above "
       "U = {:.3f} m/s, {:.2f} of its surge capacity, and with the preset's pitch K_P = {:g} N m/rad above "
       "{:.3f} m/s ({:.2f} of capacity). Attitude is controlled at the visual rate (one {:g} s period, "
-      "one period of delay), where a stiffer K_P limit-cycles, so surge currents above that speed are lost "
-      "in pitch; a vehicle that stabilises roll and pitch from its IMU at a higher rate (ArduSub does, at "
-      "400 Hz) keeps its pitch stiffness: bluerov2-points-attitude-hold adds a 50 Hz roll/pitch hold "
-      "from an ideal IMU (sim/attitude_hold.hpp, K_P = {:g} N m/rad: divergence above {:.3f} m/s).\n",
+      "one period of delay), where a stiffer K_P limit-cycles: above that speed the vehicle pitches until "
+      "its features leave the view (0.75 of capacity below), and its soft translation gains (chosen so "
+      "that the pitch does not ring) let a current near capacity carry it to the 2 m hold radius. A "
+      "vehicle that stabilises roll and pitch from its IMU at a higher rate (ArduSub does, at 400 Hz) "
+      "keeps its pitch stiffness: bluerov2-points-attitude-hold adds a 50 Hz roll/pitch PID hold from an "
+      "ideal IMU (sim/attitude_hold.hpp, K_P = {:g} N m/rad: divergence above {:.3f} m/s) and three times "
+      "stiffer translation gains.\n",
       rep.pitch_divergence_mps, rep.pitch_divergence_mps / surge, points.control.Kp(4),
       rep.pitch_divergence_with_law_mps, rep.pitch_divergence_with_law_mps / surge, points.control.Ts,
       hold_kp, vehicle::munkDivergenceSpeed(fossen->params(), 4, hold_kp));
