@@ -29,6 +29,9 @@ std::vector<std::string> controlSets(const io::ControlConfig& c) {
                       list(h.Kd), list(h.Ki))};
 }
 
+/// A current of v m/s against the nose (along -x), as a --set expression.
+std::string surgeCurrent(double v) { return fmt::format("current=[{:.4f},0,0]", -v); }
+
 std::string residualMm(const sim::Outcome& o) {
   return o.final_position_error_m ? fmt::format("{:.1f}", 1000.0 * o.final_position_error_m->norm()) : "-";
 }
@@ -46,7 +49,8 @@ std::string row(const Bluerov2Run& r) {
 
 Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
   Bluerov2Report rep;
-  const auto model = io::loadScenarioVehicle(io::loadScenario({.preset = "bluerov2-points"}));
+  const io::Scenario points = io::loadScenario({.preset = "bluerov2-points"});
+  const auto model = io::loadScenarioVehicle(points);
   const auto* fossen = dynamic_cast<const vehicle::FossenModel*>(model.get());
   SEAHOLD_CHECK(fossen != nullptr, "bluerov2-points names a fossen vehicle");
   auto capacity = vehicle::fossenCurrentCapacity(fossen->params());
@@ -59,7 +63,7 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
 
   for (double f : kFractions) {
     const double v = f * surge;
-    const std::string current = fmt::format("current=[{:.4f},0,0]", -v);
+    const std::string current = surgeCurrent(v);
     rep.points.push_back({"BlueROV2 Heavy", "bluerov2-points", v, f, run("bluerov2-points", {current}, opt.quick)});
     rep.points.push_back({"BlueROV2 Heavy + attitude hold", "bluerov2-points-attitude-hold", v, f,
                           run("bluerov2-points-attitude-hold", {current}, opt.quick)});
@@ -71,7 +75,7 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
     // The BlueROV2 on images near its surge capacity, with bluerov2-points-attitude-hold's control.
     const double f = 0.9, v = f * surge;
     std::vector<std::string> sets = controlSets(hold_control);
-    sets.push_back(fmt::format("current=[{:.4f},0,0]", -v));
+    sets.push_back(surgeCurrent(v));
     rep.images.push_back({"BlueROV2 Heavy + attitude hold", "bluerov2-2.5d-images", v, f,
                           run("bluerov2-2.5d-images", std::move(sets), false)});
   }
@@ -85,7 +89,6 @@ Bluerov2Report reproduceBluerov2(const Bluerov2Options& opt) {
     md += fmt::format("| {} | {} | {:.1f} | {:.3f} |\n", kAxes[c.dof], c.sign > 0 ? "along +e" : "along -e",
                       c.max_force_N, c.speed_mps);
   // The preset's proportional attitude gains add stiffness against the Munk moment.
-  const io::Scenario points = io::loadScenario({.preset = "bluerov2-points"});
   const double hold_kp = hold_control.attitude_hold->Kp(1);
   rep.pitch_divergence_mps = vehicle::munkDivergenceSpeed(fossen->params(), 4);
   rep.pitch_divergence_with_law_mps = vehicle::munkDivergenceSpeed(fossen->params(), 4, points.control.Kp(4));
